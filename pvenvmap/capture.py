@@ -1,0 +1,215 @@
+"""Stage 1: render the scene into six cube faces packed in a 2x3 atlas.
+
+Six ``vtkRenderer`` objects share the plotter's render window (and so its GL
+context and the actors' GPU buffers) without being added to it.  Each face is
+rendered into one square framebuffer and blitted into its slot of the atlas,
+all on the GPU.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import vtk
+
+from . import cube
+from .gl import RenderTarget, blit, saved_framebuffers
+
+
+def _is_capturable(prop) -> bool:
+    # Screen-space props (text, scalar bars) and camera-bound axes would be
+    # drawn into every face; they are not part of the world.
+    if not isinstance(prop, vtk.vtkProp3D):
+        return False
+    return "Axes" not in prop.GetClassName()
+
+
+def scene_props(renderer, exclude=()) -> list:
+    """The visible world-space props of ``renderer`` other than ``exclude``."""
+    excluded = {id(p) for p in exclude}
+    props = renderer.GetViewProps()
+    out = []
+    for i in range(props.GetNumberOfItems()):
+        prop = props.GetItemAsObject(i)
+        if id(prop) in excluded or not prop.GetVisibility() or not _is_capturable(prop):
+            continue
+        out.append(prop)
+    return out
+
+
+def world_lights(renderer) -> list:
+    """Copies of ``renderer``'s lights fixed in world space.
+
+    Headlights and camera lights follow the main camera; in a capture they
+    must stay where the main camera puts them, not follow the face cameras.
+    """
+    camera = renderer.GetActiveCamera()
+    to_world = camera.GetCameraLightTransformMatrix()
+    out = []
+    lights = renderer.GetLights()
+    for i in range(lights.GetNumberOfItems()):
+        light = lights.GetItemAsObject(i)
+        if not light.GetSwitch():
+            continue
+        copy = vtk.vtkLight()
+        copy.DeepCopy(light)
+        if light.LightTypeIsHeadlight():
+            copy.SetPosition(camera.GetPosition())
+            copy.SetFocalPoint(camera.GetFocalPoint())
+        elif light.LightTypeIsCameraLight():
+            copy.SetPosition(to_world.MultiplyPoint((*light.GetPosition(), 1.0))[:3])
+            copy.SetFocalPoint(to_world.MultiplyPoint((*light.GetFocalPoint(), 1.0))[:3])
+        copy.SetLightTypeToSceneLight()
+        copy.SetTransformMatrix(None)
+        out.append(copy)
+    return out
+
+
+def clipping_range(centroid, bounds_list, *, floor_ratio: float = 1e-5):
+    """Near and far planes that keep every bounded prop in view.
+
+    Parameters
+    ----------
+    centroid : (3,) float
+        Capture position.
+    bounds_list : list of (6,) float
+        VTK bounds of the props to be captured.
+    floor_ratio : float, default: 1e-5
+        Smallest near / far ratio, for depth precision.
+
+    Returns
+    -------
+    tuple of float
+        ``(near, far)``; ``(1e-3, 1.0)`` when there is nothing to see.
+    """
+    c = np.asarray(centroid, dtype=float)
+    nearest, farthest = np.inf, 0.0
+    for b in bounds_list:
+        lo, hi = np.array(b[0::2], dtype=float), np.array(b[1::2], dtype=float)
+        if not np.all(np.isfinite(lo)) or np.any(lo > hi):
+            continue
+        corners = np.array(np.meshgrid(*zip(lo, hi), indexing="ij")).reshape(3, -1).T
+        farthest = max(farthest, float(np.max(np.linalg.norm(corners - c, axis=1))))
+        nearest = min(nearest, float(np.linalg.norm(np.clip(c, lo, hi) - c)))
+    if farthest == 0.0:
+        return 1e-3, 1.0
+    far = farthest * 1.01
+    near = max(nearest * 0.99, far * floor_ratio)
+    return near, far
+
+
+class CubeCapture:
+    """Six face renderers and the 2x3 atlas they fill.
+
+    Parameters
+    ----------
+    render_window : vtkOpenGLRenderWindow
+        The plotter's window.
+    """
+
+    def __init__(self, render_window) -> None:
+        self._window = render_window
+        self.renderers = []
+        for _ in cube.FACE_NAMES:
+            ren = vtk.vtkRenderer()
+            ren.SetRenderWindow(render_window)
+            ren.SetBackgroundAlpha(1.0)
+            ren.AutomaticLightCreationOff()
+            ren.SetUseDepthPeeling(False)
+            self.renderers.append(ren)
+        self.face = RenderTarget(render_window)
+        self.atlas = RenderTarget(render_window, depth=False)
+        self.face_size = 0
+        self.scale = 1.0
+        self._props: list = []
+        self.faces_rendered = 0
+
+    def _sync(self, props, lights, background) -> None:
+        if [id(p) for p in props] != [id(p) for p in self._props]:
+            for ren in self.renderers:
+                ren.RemoveAllViewProps()
+                for prop in props:
+                    ren.AddViewProp(prop)
+            self._props = list(props)
+        for ren in self.renderers:
+            ren.RemoveAllLights()
+            for light in lights:
+                ren.AddLight(light)
+            ren.SetBackground(*background)
+
+    def capture(
+        self,
+        *,
+        props,
+        lights,
+        background,
+        centroid,
+        frames,
+        face_size: int,
+        scale: float,
+        clip,
+        faces=None,
+    ) -> None:
+        """Render faces into the atlas.
+
+        Parameters
+        ----------
+        props : list of vtkProp3D
+            What the faces show (the reflector already left out).
+        lights : list of vtkLight
+            World-space lights (:func:`world_lights`).
+        background : (3,) float
+        centroid : (3,) float
+        frames : tuple of FaceFrame
+            World-space face orientations (:func:`pvenvmap.cube.face_frames`).
+        face_size : int
+            Face edge in pixels; at most the window's smaller side.
+        scale : float
+            ``tan(fov / 2)`` of each face (:func:`pvenvmap.cube.fov_scale`).
+        clip : (2,) float
+            Near and far planes.
+        faces : iterable of int, optional
+            Which faces to render (default all six).
+        """
+        width, height = self._window.GetSize()
+        if face_size > min(width, height):
+            raise ValueError(
+                f"face size {face_size} exceeds the render window's smaller side "
+                f"({min(width, height)} px)"
+            )
+        self._sync(props, lights, background)
+        self.face.ensure_size(face_size, face_size)
+        self.atlas.ensure_size(cube.ATLAS_COLUMNS * face_size, cube.ATLAS_ROWS * face_size)
+        self.face_size, self.scale = face_size, scale
+        angle = cube.view_angle_degrees(scale)
+        centroid = np.asarray(centroid, dtype=float)
+        indices = range(len(frames)) if faces is None else faces
+        with saved_framebuffers(self._window) as state:
+            for i in indices:
+                frame, ren = frames[i], self.renderers[i]
+                ren.SetViewport(0.0, 0.0, face_size / width, face_size / height)
+                camera = ren.GetActiveCamera()
+                camera.SetPosition(*centroid)
+                camera.SetFocalPoint(*(centroid + frame.forward))
+                camera.SetViewUp(*frame.up)
+                camera.SetViewAngle(angle)
+                camera.SetClippingRange(*clip)
+                self.face.bind_for_drawing()
+                ren.Render()
+                column, row = i % cube.ATLAS_COLUMNS, i // cube.ATLAS_COLUMNS
+                blit(
+                    state,
+                    self.face,
+                    self.atlas,
+                    (0, 0, face_size, face_size),
+                    (column * face_size, row * face_size, face_size, face_size),
+                )
+                self.faces_rendered += 1
+
+    def release(self) -> None:
+        """Drop props and free GL resources."""
+        for ren in self.renderers:
+            ren.RemoveAllViewProps()
+            ren.RemoveAllLights()
+        self._props = []
+        self.face.release()
+        self.atlas.release()

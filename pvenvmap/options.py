@@ -1,0 +1,143 @@
+"""The ``dynamic_reflection=`` options and their validation."""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Any
+
+METHODS = ("spheremap", "spheremap_vertex", "cubemap")
+"""Reflection methods; the first is the default (the seed's, per fragment)."""
+
+VIEW_DEPENDENT_METHODS = ("spheremap", "spheremap_vertex")
+UPDATE_POLICIES = ("auto", "always", "once", "manual")
+
+MIN_RESOLUTION = 8
+MAX_RESOLUTION = 4096
+
+
+@dataclasses.dataclass(frozen=True)
+class ReflectionOptions:
+    """Options of one dynamic reflection.
+
+    Parameters
+    ----------
+    method : str, default: "spheremap"
+        ``"spheremap"`` (the seed's three stages, looked up per fragment),
+        ``"spheremap_vertex"`` (the seed's per-vertex texgen) or
+        ``"cubemap"`` (the six faces looked up per fragment with
+        ``reflect()``; view-independent, so turning the camera does not
+        recapture).
+    resolution : int or "auto", default: "auto"
+        Cube-face edge in pixels.  ``"auto"`` follows the reflector's size on
+        screen (half its diameter in pixels, as a power of two from 32 to
+        512).  Never more than the render window's smaller side.
+    update : str, default: "auto"
+        ``"auto"``: recapture only when something the reflection shows has
+        changed; ``"always"``: every frame; ``"once"``: first frame only;
+        ``"manual"``: only after :meth:`DynamicReflection.request_update`.
+    faces_per_frame : int, default: 6
+        Time slicing: at most this many faces are re-rendered per frame, so a
+        full update takes ``ceil(6 / faces_per_frame)`` frames.
+    reflectivity : float, default: 1.0
+        1 is a perfect mirror; below 1 blends in the actor's own lit colour.
+    seam_fix : bool, default: True
+        Widen each face's field of view by one texel per side and compensate
+        the texture coordinates (the seed's fix for seams between faces).
+    subdivisions : int, default: 16
+        Quads along each cube-face edge of the disc mesh.
+    """
+
+    method: str = "spheremap"
+    resolution: int | str = "auto"
+    update: str = "auto"
+    faces_per_frame: int = 6
+    reflectivity: float = 1.0
+    seam_fix: bool = True
+    subdivisions: int = 16
+
+    def __post_init__(self) -> None:
+        _check_choice("method", self.method, METHODS)
+        _check_choice("update", self.update, UPDATE_POLICIES)
+        if self.resolution != "auto":
+            _check_int("resolution", self.resolution, MIN_RESOLUTION, MAX_RESOLUTION, extra='or "auto"')
+        _check_int("faces_per_frame", self.faces_per_frame, 1, 6)
+        _check_int("subdivisions", self.subdivisions, 1, 256)
+        if isinstance(self.reflectivity, bool) or not isinstance(self.reflectivity, (int, float)):
+            raise TypeError(
+                f"dynamic_reflection option 'reflectivity' must be a number in [0, 1], "
+                f"got {type(self.reflectivity).__name__}"
+            )
+        if not 0.0 <= float(self.reflectivity) <= 1.0:
+            raise ValueError(
+                f"dynamic_reflection option 'reflectivity' must be in [0, 1], got {self.reflectivity!r}"
+            )
+        if not isinstance(self.seam_fix, bool):
+            raise TypeError(
+                f"dynamic_reflection option 'seam_fix' must be a bool, got {type(self.seam_fix).__name__}"
+            )
+
+    @property
+    def view_dependent(self) -> bool:
+        """Whether the map must be recaptured when the camera turns."""
+        return self.method in VIEW_DEPENDENT_METHODS
+
+
+def _check_choice(name: str, value: Any, allowed) -> None:
+    if not isinstance(value, str):
+        raise TypeError(
+            f"dynamic_reflection option {name!r} must be a str, one of {allowed}, "
+            f"got {type(value).__name__}"
+        )
+    if value not in allowed:
+        raise ValueError(f"dynamic_reflection option {name!r} must be one of {allowed}, got {value!r}")
+
+
+def _check_int(name: str, value: Any, low: int, high: int, extra: str = "") -> None:
+    allowed = f"an int from {low} to {high}" + (f" {extra}" if extra else "")
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise TypeError(
+            f"dynamic_reflection option {name!r} must be {allowed}, got {type(value).__name__} {value!r}"
+        )
+    if not low <= value <= high:
+        raise ValueError(f"dynamic_reflection option {name!r} must be {allowed}, got {value!r}")
+
+
+def parse_options(value: Any) -> ReflectionOptions | None:
+    """Turn a ``dynamic_reflection=`` value into options.
+
+    Parameters
+    ----------
+    value : bool, dict or ReflectionOptions
+        ``False``/``None``: no reflection; ``True``: defaults; a dict: the
+        :class:`ReflectionOptions` fields to change.
+
+    Returns
+    -------
+    ReflectionOptions or None
+
+    Examples
+    --------
+    >>> from pvenvmap.options import parse_options
+    >>> parse_options({"resolution": 128}).resolution
+    128
+    >>> parse_options(False) is None
+    True
+    """
+    if value is None or value is False:
+        return None
+    if value is True:
+        return ReflectionOptions()
+    if isinstance(value, ReflectionOptions):
+        return value
+    if isinstance(value, dict):
+        fields = {f.name for f in dataclasses.fields(ReflectionOptions)}
+        unknown = sorted(set(value) - fields)
+        if unknown:
+            raise ValueError(
+                f"unknown dynamic_reflection option(s) {unknown}; allowed: {sorted(fields)}"
+            )
+        return ReflectionOptions(**value)
+    raise TypeError(
+        "dynamic_reflection must be a bool, a dict of options or ReflectionOptions, "
+        f"got {type(value).__name__}"
+    )

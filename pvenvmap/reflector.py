@@ -1,0 +1,214 @@
+"""One live reflection: ties a reflector actor to capture, remap and shading.
+
+:class:`DynamicReflection` runs inside the main renderer's ``StartEvent``
+(once per frame, before the main scene is drawn) and decides whether the map
+must be redone.  Under the ``"auto"`` policy it recaptures only when
+something the reflection shows has changed: the camera's orientation (for
+view-dependent methods), the reflector's centroid, any other prop's data,
+property, transform or visibility, props added or removed, the lights or the
+background.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+
+from . import cube, shaders
+from .capture import CubeCapture, clipping_range, scene_props, world_lights
+from .options import ReflectionOptions
+from .remap import DiscRemap
+
+AUTO_MIN_FACE = 32
+AUTO_MAX_FACE = 512
+
+
+def auto_face_size(diameter_pixels: float) -> int:
+    """Face size for a reflector ``diameter_pixels`` across on screen.
+
+    A mirror sphere shows its sphere map at 1:1, and the sphere map's centre
+    needs half a face texel per screen pixel; half the diameter, as a power
+    of two within [32, 512], shows every texel the reflection can show.
+    """
+    if not math.isfinite(diameter_pixels) or diameter_pixels <= 0:
+        return AUTO_MIN_FACE
+    size = 2 ** math.ceil(math.log2(max(diameter_pixels / 2.0, 1.0)))
+    return int(min(max(size, AUTO_MIN_FACE), AUTO_MAX_FACE))
+
+
+def screen_diameter(renderer, center, radius) -> float:
+    """Approximate on-screen diameter (pixels) of a bounding sphere."""
+    camera = renderer.GetActiveCamera()
+    height = renderer.GetSize()[1]
+    if camera.GetParallelProjection():
+        return height * radius / camera.GetParallelScale()
+    distance = np.linalg.norm(np.asarray(camera.GetPosition()) - center)
+    if distance <= radius:
+        return float("inf")
+    half_angle = math.radians(camera.GetViewAngle()) / 2.0
+    return height * radius / (math.sqrt(distance**2 - radius**2) * math.tan(half_angle))
+
+
+class DynamicReflection:
+    """A live mirror reflection on one actor.
+
+    Parameters
+    ----------
+    renderer : vtkRenderer
+        The renderer the actor is drawn in.
+    actor : vtkActor
+        The reflector.
+    options : ReflectionOptions
+
+    Attributes
+    ----------
+    captures : int
+        Completed full updates of the map.
+    """
+
+    def __init__(self, renderer, actor, options: ReflectionOptions) -> None:
+        self.renderer = renderer
+        self.actor = actor
+        self.options = options
+        self.window = renderer.GetRenderWindow()
+        self.capture = CubeCapture(self.window)
+        self.remap = DiscRemap(self.window, self.capture.atlas) if options.view_dependent else None
+        self.map_target = self.remap.target if self.remap else self.capture.atlas
+        self.captures = 0
+        self._key = None
+        self._pending_faces: list[int] = []
+        self._requested = True
+        self._map_frame = np.eye(3)
+        self._pending_frame = np.eye(3)
+        self._warned_size = False
+        shaders.install(actor, options.method)
+        prop = actor.GetProperty()
+        prop.LightingOn()
+        prop.SetTexture(shaders.TEXTURE_NAME, self.map_target.texture)
+        self._set_uniforms(np.eye(3), scale=1.0)
+
+    # -- what the map depends on -------------------------------------------------
+    def centroid(self) -> np.ndarray:
+        """World-space centre of the reflector's bounds (with its transform)."""
+        b = np.array(self.actor.GetBounds(), dtype=float)
+        return 0.5 * (b[0::2] + b[1::2])
+
+    def _radius(self) -> float:
+        b = np.array(self.actor.GetBounds(), dtype=float)
+        return 0.5 * float(np.linalg.norm(b[1::2] - b[0::2]))
+
+    def face_size(self) -> int:
+        """Face edge in pixels for the next capture."""
+        limit = min(self.window.GetSize())
+        if self.options.resolution == "auto":
+            wanted = auto_face_size(screen_diameter(self.renderer, self.centroid(), self._radius()))
+        else:
+            wanted = int(self.options.resolution)
+            if wanted > limit and not self._warned_size:
+                warnings.warn(
+                    f"dynamic_reflection resolution {wanted} exceeds the render window's "
+                    f"smaller side ({limit} px); faces are rendered at {limit} px",
+                    stacklevel=2,
+                )
+                self._warned_size = True
+        return max(1, min(wanted, limit))
+
+    def _scene_key(self, props, eye_to_world, face_size):
+        scene = tuple((id(p), p.GetRedrawMTime(), p.GetVisibility()) for p in props)
+        lights = self.renderer.GetLights()
+        light_key = tuple(
+            lights.GetItemAsObject(i).GetMTime() for i in range(lights.GetNumberOfItems())
+        )
+        view = np.round(eye_to_world, 9).tobytes() if self.options.view_dependent else b""
+        return (
+            scene,
+            light_key,
+            tuple(self.renderer.GetBackground()),
+            tuple(np.round(self.centroid(), 12)),
+            view,
+            face_size,
+        )
+
+    # -- per frame -----------------------------------------------------------------
+    def request_update(self) -> None:
+        """Recapture on the next render (the ``"manual"`` policy's trigger)."""
+        self._requested = True
+
+    def _wants_capture(self, key) -> bool:
+        policy = self.options.update
+        if policy == "always":
+            return True
+        if policy in ("once", "manual"):
+            return self._requested
+        return self._requested or key != self._key
+
+    def on_render(self) -> None:
+        """Bring the map up to date for the frame about to be drawn."""
+        camera = self.renderer.GetActiveCamera()
+        eye_to_world = cube.eye_to_world_from_view_matrix(
+            _to_numpy(camera.GetViewTransformMatrix())
+        )
+        props = scene_props(self.renderer, exclude=(self.actor,))
+        face_size = self.face_size()
+        key = self._scene_key(props, eye_to_world, face_size)
+        if not self._pending_faces and self._wants_capture(key):
+            self._pending_faces = list(range(6))
+            self._pending_frame = eye_to_world if self.options.view_dependent else np.eye(3)
+            self._requested = False
+            self._key = key
+        if self._pending_faces:
+            count = self.options.faces_per_frame
+            faces, self._pending_faces = self._pending_faces[:count], self._pending_faces[count:]
+            self._render_faces(props, face_size, faces)
+            if not self._pending_faces:
+                self._finish_capture(face_size)
+        self._set_uniforms(self._map_frame.T @ eye_to_world, scale=self.capture.scale)
+
+    def _render_faces(self, props, face_size, faces) -> None:
+        scale = cube.fov_scale(face_size) if self.options.seam_fix else 1.0
+        if self.capture.face_size not in (0, face_size):
+            faces = list(range(6))  # a new atlas size invalidates every face
+            self._pending_faces = []
+        centroid = self.centroid()
+        self.capture.capture(
+            props=props,
+            lights=world_lights(self.renderer),
+            background=self.renderer.GetBackground(),
+            centroid=centroid,
+            frames=cube.face_frames(self._pending_frame),
+            face_size=face_size,
+            scale=scale,
+            clip=clipping_range(centroid, [p.GetBounds() for p in props]),
+            faces=faces,
+        )
+
+    def _finish_capture(self, face_size: int) -> None:
+        if self.remap is not None:
+            self.remap.set_mesh(self.options.subdivisions, self.capture.scale)
+            size = min(2 * face_size, min(self.window.GetSize()))
+            self.remap.render(size, self.renderer.GetBackground())
+        self._map_frame = self._pending_frame
+        self.captures += 1
+
+    def _set_uniforms(self, eye_to_map, *, scale: float) -> None:
+        shaders.set_uniforms(
+            self.actor,
+            eye_to_map=eye_to_map,
+            parallel=bool(self.renderer.GetActiveCamera().GetParallelProjection()),
+            reflectivity=self.options.reflectivity,
+            scale=scale,
+        )
+
+    def release(self) -> None:
+        """Undo everything: shaders, texture, GL resources."""
+        shaders.uninstall(self.actor, self.options.method)
+        self.actor.GetProperty().RemoveTexture(shaders.TEXTURE_NAME)
+        self.capture.release()
+        if self.remap is not None:
+            self.remap.release()
+
+
+def _to_numpy(matrix) -> np.ndarray:
+    return np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])

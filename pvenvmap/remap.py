@@ -1,0 +1,91 @@
+"""Stage 2: remap the atlas into a sphere map through the disc mesh."""
+
+from __future__ import annotations
+
+import numpy as np
+import vtk
+from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+
+from . import spheremap
+from .gl import RenderTarget, saved_framebuffers
+
+
+def disc_polydata(mesh: spheremap.DiscMesh) -> vtk.vtkPolyData:
+    """A ``vtkPolyData`` of the disc mesh with its atlas texture coordinates."""
+    poly = vtk.vtkPolyData()
+    points = vtk.vtkPoints()
+    points.SetData(numpy_to_vtk(np.ascontiguousarray(mesh.points), deep=True))
+    poly.SetPoints(points)
+    cells = np.hstack([np.full((len(mesh.triangles), 1), 3), mesh.triangles]).ravel()
+    polys = vtk.vtkCellArray()
+    polys.SetCells(len(mesh.triangles), numpy_to_vtkIdTypeArray(cells.astype(np.int64), deep=True))
+    poly.SetPolys(polys)
+    tcoords = numpy_to_vtk(np.ascontiguousarray(mesh.tcoords), deep=True)
+    tcoords.SetName("atlas")
+    poly.GetPointData().SetTCoords(tcoords)
+    return poly
+
+
+class DiscRemap:
+    """Render the disc mesh orthographically into a sphere-map texture.
+
+    Parameters
+    ----------
+    render_window : vtkOpenGLRenderWindow
+    atlas : RenderTarget
+        The capture's 2x3 atlas.
+    """
+
+    def __init__(self, render_window, atlas: RenderTarget) -> None:
+        self._window = render_window
+        self.target = RenderTarget(render_window, depth=False)
+        self.renderer = vtk.vtkRenderer()
+        self.renderer.SetRenderWindow(render_window)
+        self.renderer.SetBackgroundAlpha(1.0)
+        self.renderer.AutomaticLightCreationOff()
+        camera = self.renderer.GetActiveCamera()
+        camera.ParallelProjectionOn()
+        camera.SetPosition(0.0, 0.0, 1.0)
+        camera.SetFocalPoint(0.0, 0.0, 0.0)
+        camera.SetViewUp(0.0, 1.0, 0.0)
+        camera.SetParallelScale(1.0)
+        camera.SetClippingRange(0.5, 1.5)
+        self.mapper = vtk.vtkPolyDataMapper()
+        self.actor = vtk.vtkActor()
+        self.actor.SetMapper(self.mapper)
+        prop = self.actor.GetProperty()
+        prop.LightingOff()
+        prop.SetColor(1.0, 1.0, 1.0)
+        self.actor.SetTexture(atlas.texture)
+        self.renderer.AddActor(self.actor)
+        self._mesh_key = None
+        self.mesh: spheremap.DiscMesh | None = None
+
+    def set_mesh(self, subdivisions: int, scale: float) -> None:
+        """Regenerate the disc mesh when its parameters change."""
+        key = (subdivisions, round(scale, 12))
+        if key == self._mesh_key:
+            return
+        self.mesh = spheremap.disc_mesh(subdivisions=subdivisions, scale=scale)
+        self.mapper.SetInputData(disc_polydata(self.mesh))
+        self._mesh_key = key
+
+    def render(self, size: int, background) -> None:
+        """Draw the sphere map at ``size`` x ``size`` pixels."""
+        width, height = self._window.GetSize()
+        if size > min(width, height):
+            raise ValueError(
+                f"sphere-map size {size} exceeds the render window's smaller side "
+                f"({min(width, height)} px)"
+            )
+        self.target.ensure_size(size, size)
+        self.renderer.SetBackground(*background)
+        self.renderer.SetViewport(0.0, 0.0, size / width, size / height)
+        with saved_framebuffers(self._window):
+            self.target.bind_for_drawing()
+            self.renderer.Render()
+
+    def release(self) -> None:
+        """Free GL resources."""
+        self.actor.ReleaseGraphicsResources(self._window)
+        self.target.release()
