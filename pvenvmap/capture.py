@@ -64,7 +64,7 @@ def world_lights(renderer) -> list:
     return out
 
 
-def clipping_range(centroid, bounds_list, *, floor_ratio: float = 1e-5):
+def clipping_range(centroid, bounds_list, *, scale: float = 1.0, floor_ratio: float = 1e-5):
     """Near and far planes that keep every bounded prop in view.
 
     Parameters
@@ -73,6 +73,10 @@ def clipping_range(centroid, bounds_list, *, floor_ratio: float = 1e-5):
         Capture position.
     bounds_list : list of (6,) float
         VTK bounds of the props to be captured.
+    scale : float, default: 1.0
+        ``tan(fov / 2)`` of the faces.  A point at distance ``D`` inside a
+        face's frustum has depth at least ``D / sqrt(1 + 2 scale**2)`` (it can
+        sit in the frustum's corner), so that is where the near plane goes.
     floor_ratio : float, default: 1e-5
         Smallest near / far ratio, for depth precision.
 
@@ -93,7 +97,7 @@ def clipping_range(centroid, bounds_list, *, floor_ratio: float = 1e-5):
     if farthest == 0.0:
         return 1e-3, 1.0
     far = farthest * 1.01
-    near = max(nearest * 0.99, far * floor_ratio)
+    near = max(0.99 * nearest / np.sqrt(1.0 + 2.0 * scale**2), far * floor_ratio)
     return near, far
 
 

@@ -43,8 +43,10 @@ class ReflectionOptions:
     seam_fix : bool, default: True
         Widen each face's field of view by one texel per side and compensate
         the texture coordinates (the seed's fix for seams between faces).
-    subdivisions : int, default: 16
-        Quads along each cube-face edge of the disc mesh.
+    subdivisions : int, default: 32
+        Quads along each cube-face edge of the disc mesh.  The disc's linear
+        interpolation errs by at most about 0.2 degrees below 150 degrees
+        from the view axis at 32, 0.8 at 16 (error falls as 1/n^2).
     """
 
     method: str = "spheremap"
@@ -53,7 +55,7 @@ class ReflectionOptions:
     faces_per_frame: int = 6
     reflectivity: float = 1.0
     seam_fix: bool = True
-    subdivisions: int = 16
+    subdivisions: int = 32
 
     def __post_init__(self) -> None:
         _check_choice("method", self.method, METHODS)

@@ -180,7 +180,7 @@ class DynamicReflection:
             frames=cube.face_frames(self._pending_frame),
             face_size=face_size,
             scale=scale,
-            clip=clipping_range(centroid, [p.GetBounds() for p in props]),
+            clip=clipping_range(centroid, [p.GetBounds() for p in props], scale=scale),
             faces=faces,
         )
 

@@ -180,8 +180,9 @@ def uninstall(actor, method: str) -> None:
 def set_uniforms(actor, *, eye_to_map, parallel: bool, reflectivity: float, scale: float) -> None:
     """Update the per-frame uniforms on both shader stages."""
     shader_property = actor.GetShaderProperty()
-    # GLSL mat3 is column-major; VTK's SetUniformMatrix3x3 takes row-major.
-    matrix = [float(x) for x in np.asarray(eye_to_map, dtype=float).ravel()]
+    # VTK passes the nine floats through untransposed and GLSL reads them
+    # column by column, so the list is column-major.
+    matrix = [float(x) for x in np.asarray(eye_to_map, dtype=float).T.ravel()]
     for uniforms in (
         shader_property.GetFragmentCustomUniforms(),
         shader_property.GetVertexCustomUniforms(),

@@ -1,0 +1,86 @@
+"""Ray-mesh intersection with interpolated normals (numpy + trimesh).
+
+Embree (``pip install pvenvmap[embree]``) is used through trimesh where it is
+installed; trimesh's own intersector otherwise.  Both give the first hit.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+import trimesh
+
+
+class Hits(NamedTuple):
+    """First hits of a batch of rays.
+
+    Attributes
+    ----------
+    hit : (n,) bool
+    triangle : (n,) int
+        Index of the triangle hit (-1 where missed).
+    points : (n, 3) float
+        Hit points (NaN where missed).
+    normals : (n, 3) float
+        Interpolated unit normals, facing the incoming ray (NaN where missed).
+    distance : (n,) float
+        ``inf`` where missed.
+    """
+
+    hit: np.ndarray
+    triangle: np.ndarray
+    points: np.ndarray
+    normals: np.ndarray
+    distance: np.ndarray
+
+
+def make_mesh(vertices, faces) -> trimesh.Trimesh:
+    """A trimesh for ray casting (no processing, so indices stay as given)."""
+    return trimesh.Trimesh(np.asarray(vertices, float), np.asarray(faces, np.int64), process=False)
+
+
+def first_hits(mesh: trimesh.Trimesh, origins, directions, vertex_normals=None) -> Hits:
+    """Cast rays at a triangle mesh.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+    origins, directions : (n, 3) float
+    vertex_normals : (v, 3) float, optional
+        Normals to interpolate; defaults to the face normals (flat).
+
+    Returns
+    -------
+    Hits
+    """
+    origins = np.asarray(origins, dtype=float)
+    directions = np.asarray(directions, dtype=float)
+    n = len(origins)
+    triangle = np.full(n, -1, dtype=np.int64)
+    points = np.full((n, 3), np.nan)
+    if n and len(mesh.faces):
+        locations, ray_index, tri_index = mesh.ray.intersects_location(
+            origins, directions, multiple_hits=False
+        )
+        triangle[ray_index] = tri_index
+        points[ray_index] = locations
+    hit = triangle >= 0
+    distance = np.full(n, np.inf)
+    distance[hit] = np.linalg.norm(points[hit] - origins[hit], axis=1)
+    normals = np.full((n, 3), np.nan)
+    if hit.any():
+        tri = triangle[hit]
+        if vertex_normals is None:
+            nrm = mesh.face_normals[tri]
+        else:
+            corners = mesh.vertices[mesh.faces[tri]]
+            bary = trimesh.triangles.points_to_barycentric(corners, points[hit])
+            vn = np.asarray(vertex_normals, dtype=float)[mesh.faces[tri]]
+            nrm = np.einsum("ij,ijk->ik", bary, vn)
+        nrm = nrm / np.linalg.norm(nrm, axis=1, keepdims=True)
+        # Face the normal against the ray, as two-sided lighting does.
+        flip = np.sum(nrm * directions[hit], axis=1) > 0
+        nrm[flip] *= -1.0
+        normals[hit] = nrm
+    return Hits(hit, triangle, points, normals, distance)

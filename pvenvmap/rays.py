@@ -1,0 +1,93 @@
+"""Camera rays and ray-box geometry (pure numpy, no VTK).
+
+Pixel conventions match a PyVista screenshot: row 0 is the top of the image
+and a pixel's ray passes through its centre.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def camera_rays(composite_matrix, width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
+    """Primary rays through every pixel centre.
+
+    Parameters
+    ----------
+    composite_matrix : (4, 4) float
+        World to normalised-device matrix (VTK's
+        ``GetCompositeProjectionTransformMatrix(aspect, -1, 1)``).
+    width, height : int
+        Image size in pixels.
+
+    Returns
+    -------
+    origins : (height * width, 3) float
+        Points on the near plane, row-major from the top-left pixel.
+    directions : (height * width, 3) float
+        Unit directions.
+    """
+    inverse = np.linalg.inv(np.asarray(composite_matrix, dtype=float))
+    cols, rows = np.meshgrid(np.arange(width), np.arange(height))
+    x = (cols.ravel() + 0.5) / width * 2.0 - 1.0
+    y = 1.0 - (rows.ravel() + 0.5) / height * 2.0
+    ones = np.ones_like(x)
+    near = np.column_stack([x, y, -ones, ones]) @ inverse.T
+    far = np.column_stack([x, y, ones, ones]) @ inverse.T
+    near = near[:, :3] / near[:, 3:]
+    far = far[:, :3] / far[:, 3:]
+    directions = far - near
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    return near, directions
+
+
+def ray_box_exit(origins, directions, bounds) -> tuple[np.ndarray, np.ndarray]:
+    """Where rays starting inside an axis-aligned box leave it.
+
+    Parameters
+    ----------
+    origins : (n, 3) float
+        Inside the box.
+    directions : (n, 3) float
+    bounds : (6,) float
+        ``(xmin, xmax, ymin, ymax, zmin, zmax)``.
+
+    Returns
+    -------
+    wall : (n,) int
+        ``2 * axis + (1 if leaving through the max side else 0)``.
+    distance : (n,) float
+    """
+    o = np.atleast_2d(np.asarray(origins, dtype=float))
+    d = np.atleast_2d(np.asarray(directions, dtype=float))
+    b = np.asarray(bounds, dtype=float).reshape(3, 2)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        target = np.where(d > 0, b[:, 1], b[:, 0])
+        t = (target - o) / d
+    t = np.where(np.isfinite(t) & (t >= 0), t, np.inf)
+    axis = np.argmin(t, axis=1)
+    rows = np.arange(len(o))
+    return 2 * axis + (d[rows, axis] > 0), t[rows, axis]
+
+
+def ray_sphere(origins, directions, center, radius) -> np.ndarray:
+    """Distance to the first hit on a sphere (``inf`` where missed).
+
+    Parameters
+    ----------
+    origins, directions : (n, 3) float
+        Directions unit length.
+    center : (3,) float
+    radius : float
+
+    Returns
+    -------
+    (n,) float
+    """
+    oc = np.asarray(origins, dtype=float) - np.asarray(center, dtype=float)
+    d = np.asarray(directions, dtype=float)
+    b = np.sum(oc * d, axis=1)
+    c = np.sum(oc * oc, axis=1) - radius**2
+    disc = b * b - c
+    t = -b - np.sqrt(np.maximum(disc, 0.0))
+    return np.where((disc >= 0) & (t > 0), t, np.inf)

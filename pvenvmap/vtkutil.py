@@ -1,0 +1,36 @@
+"""Small VTK-to-numpy helpers shared by the reference, the tests and the chart."""
+
+from __future__ import annotations
+
+import numpy as np
+import pyvista as pv
+
+
+def matrix_to_numpy(matrix) -> np.ndarray:
+    """(4, 4) float copy of a ``vtkMatrix4x4``."""
+    return np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])
+
+
+def camera_matrices(renderer) -> tuple[np.ndarray, np.ndarray]:
+    """World-to-NDC and world-to-eye matrices of a renderer's camera.
+
+    Returns
+    -------
+    composite : (4, 4) float
+    view : (4, 4) float
+    """
+    width, height = renderer.GetSize()
+    camera = renderer.GetActiveCamera()
+    composite = camera.GetCompositeProjectionTransformMatrix(width / height, -1.0, 1.0)
+    return matrix_to_numpy(composite), matrix_to_numpy(camera.GetViewTransformMatrix())
+
+
+def world_surface(actor) -> pv.PolyData:
+    """The actor's triangulated surface in world coordinates, with point normals."""
+    mesh = pv.wrap(actor.GetMapper().GetInput())
+    if not isinstance(mesh, pv.PolyData):
+        mesh = mesh.extract_surface()
+    mesh = mesh.triangulate()
+    if "Normals" not in mesh.point_data:
+        mesh = mesh.compute_normals(cell_normals=False, split_vertices=False, auto_orient_normals=False)
+    return mesh.transform(matrix_to_numpy(actor.GetMatrix()), inplace=False)

@@ -1,0 +1,141 @@
+"""Sphere-map coordinates and the disc mesh."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from pvenvmap import cube, spheremap
+
+directions = st.lists(st.floats(-1, 1), min_size=3, max_size=3).filter(
+    lambda v: np.linalg.norm(v) > 1e-3
+)
+
+
+def gl_sphere_map(r):
+    """The GL_SPHERE_MAP formula, written out as the spec gives it."""
+    r = r / np.linalg.norm(r)
+    m = 2.0 * np.sqrt(r[0] ** 2 + r[1] ** 2 + (r[2] + 1.0) ** 2)
+    return np.array([r[0] / m + 0.5, r[1] / m + 0.5])
+
+
+@settings(max_examples=200, deadline=None)
+@given(directions)
+def test_spheremap_matches_gl_formula_and_half_angle_radius(d):
+    d = np.asarray(d, float)
+    unit = d / np.linalg.norm(d)
+    if unit[2] < -1 + 1e-9:
+        return
+    st_ = spheremap.direction_to_spheremap(d[None])[0]
+    assert np.allclose(st_, gl_sphere_map(d), atol=1e-12)
+    theta = np.arctan2(np.linalg.norm(unit[:2]), unit[2])
+    assert np.isclose(2 * np.linalg.norm(st_ - 0.5), np.sin(theta / 2), atol=1e-12)
+
+
+@settings(max_examples=200, deadline=None)
+@given(directions)
+def test_spheremap_round_trip(d):
+    d = np.asarray(d, float)
+    unit = d / np.linalg.norm(d)
+    if unit[2] < -1 + 1e-6:
+        return
+    back = spheremap.spheremap_to_direction(spheremap.direction_to_spheremap(d[None]))[0]
+    assert np.allclose(back, unit, atol=1e-6)
+
+
+def test_reflect_about_normal():
+    r = spheremap.reflect([[0, 0, -1]], [[0, 0, 1]])
+    assert np.allclose(r, [[0, 0, 1]])
+    r = spheremap.reflect([[1, 0, -1]], [[0, 0, 1]])
+    assert np.allclose(r, [[1 / np.sqrt(2), 0, 1 / np.sqrt(2)]])
+
+
+@pytest.mark.parametrize("subdivisions", [1, 4, 16])
+def test_every_vertex_sits_where_its_direction_maps(subdivisions):
+    scale = cube.fov_scale(128)
+    mesh = spheremap.disc_mesh(subdivisions=subdivisions, scale=scale)
+    xy = mesh.points[:, :2]
+    rho = np.linalg.norm(xy, axis=1)
+    regular = (mesh.directions[:, 2] > -1 + 1e-9) & (rho <= 1 + 1e-12)
+    assert np.allclose(0.5 + 0.5 * xy[regular], spheremap.direction_to_spheremap(mesh.directions[regular]))
+    # texture coordinates point at each vertex's direction in the atlas
+    assert np.allclose(mesh.tcoords, cube.direction_to_atlas(mesh.directions, scale), atol=1e-12) or (
+        np.allclose(
+            cube.atlas_to_direction(mesh.tcoords, scale), mesh.directions, atol=1e-9
+        )
+    )
+    # the singular direction unwraps onto the rim (and the skirt beyond it)
+    singular = mesh.directions[:, 2] < -1 + 1e-9
+    assert np.all(rho[singular] >= 1 - 1e-12)
+
+
+@pytest.mark.parametrize("subdivisions", [2, 8, 24])
+def test_disc_mesh_covers_the_disc_without_folds(subdivisions):
+    mesh = spheremap.disc_mesh(subdivisions=subdivisions)
+    areas = spheremap.signed_areas(mesh.points[:, :2], mesh.triangles)
+    assert np.all(areas > 0)
+    radii = np.linalg.norm(mesh.points[mesh.triangles][:, :, :2], axis=2)
+    inside = np.all(radii <= 1 + 1e-9, axis=1)  # the skirt lies outside
+    # an inscribed polygonal disc: total area below pi, converging to it
+    assert np.pi * (1 - 2.0 / subdivisions**2) < areas[inside].sum() <= np.pi
+
+
+def test_no_triangle_cuts_across_the_disc():
+    mesh = spheremap.disc_mesh(subdivisions=16)
+    corners = mesh.points[mesh.triangles][:, :, :2]
+    longest = np.max(np.linalg.norm(corners - np.roll(corners, 1, axis=1), axis=2), axis=1)
+    assert longest.max() < 0.2
+
+
+def interpolated_lookup_error(subdivisions, dirs, scale):
+    """Angle (degrees) between each direction and what the disc mesh samples for it."""
+    mesh = spheremap.disc_mesh(subdivisions=subdivisions, scale=scale)
+    tri = mesh.points[mesh.triangles][:, :, :2]
+    v0, v1, v2 = tri[:, 0], tri[:, 1], tri[:, 2]
+    denom = (v1[:, 1] - v2[:, 1]) * (v0[:, 0] - v2[:, 0]) + (v2[:, 0] - v1[:, 0]) * (
+        v0[:, 1] - v2[:, 1]
+    )
+    out = np.full(len(dirs), np.nan)
+    for i, p in enumerate(spheremap.direction_to_disc(dirs)):
+        a = ((v1[:, 1] - v2[:, 1]) * (p[0] - v2[:, 0]) + (v2[:, 0] - v1[:, 0]) * (p[1] - v2[:, 1]))
+        b = ((v2[:, 1] - v0[:, 1]) * (p[0] - v2[:, 0]) + (v0[:, 0] - v2[:, 0]) * (p[1] - v2[:, 1]))
+        a, b = a / denom, b / denom
+        c = 1 - a - b
+        k = np.flatnonzero((a >= -1e-9) & (b >= -1e-9) & (c >= -1e-9))
+        assert len(k), "a direction fell outside every disc triangle"
+        t = mesh.triangles[k[0]]
+        uv = a[k[0]] * mesh.tcoords[t[0]] + b[k[0]] * mesh.tcoords[t[1]] + c[k[0]] * mesh.tcoords[t[2]]
+        looked_up = cube.atlas_to_direction(uv[None], scale)[0]
+        out[i] = np.degrees(np.arccos(np.clip(looked_up @ dirs[i], -1, 1)))
+    return out
+
+
+def test_mesh_interpolation_error_shrinks_with_detail():
+    """Linear interpolation over disc triangles samples close to the exact direction.
+
+    Measured (1500 random directions, 256-px faces): subdivisions 16 gives at
+    most 0.83 degrees below 150 degrees from the view axis, 32 gives 0.21.
+    """
+    rng = np.random.default_rng(0)
+    dirs = rng.normal(size=(600, 3))
+    dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
+    theta = spheremap.reflection_angle_degrees(dirs)
+    scale = cube.fov_scale(256)
+    below = theta < 150
+    coarse = interpolated_lookup_error(16, dirs, scale)
+    fine = interpolated_lookup_error(32, dirs, scale)
+    assert coarse[below].max() < 1.0
+    assert fine[below].max() < 0.3
+    # second-order convergence: doubling the detail cuts the error ~4x
+    assert np.median(fine) < 0.4 * np.median(coarse)
+
+
+def test_bad_arguments_raise():
+    with pytest.raises(ValueError, match="subdivisions"):
+        spheremap.disc_mesh(subdivisions=0)
+    with pytest.raises(ValueError, match="scale"):
+        spheremap.disc_mesh(scale=0.5)
+    with pytest.raises(ValueError, match="outside the disc"):
+        spheremap.spheremap_to_direction([[1.0, 1.0]])
