@@ -1,0 +1,194 @@
+"""A mirror inside a room of coloured unlit walls shows, pixel by pixel, the
+wall an analytic reflection predicts."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import pyvista as pv
+
+import pvenvmap
+from pvenvmap import cube, roomcheck, scenes, spheremap, vtkutil
+from pvenvmap.rays import ray_box_exit
+
+SIZE = 160
+HALF = 10.0
+METHODS = list(pvenvmap.METHODS)
+
+
+def room_plotter(**reflection):
+    pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
+    pl.background_color = (0.0, 0.0, 0.0)
+    scenes.add_room(pl, half_size=HALF)
+    reflector = pl.add_mesh(
+        pv.Sphere(radius=1.0, theta_resolution=90, phi_resolution=90),
+        dynamic_reflection={"resolution": 128, **reflection},
+    )
+    return pl, reflector
+
+
+def frame(pl):
+    """Render the current state and return the image.
+
+    A PyVista screenshot after the first one returns the last image unless
+    the plotter renders first; ``render()`` before the first show is a no-op.
+    """
+    pl.render()
+    return pl.screenshot()
+
+
+def match_fraction(pl, reflector, image=None, *, palette=scenes.WALL_COLORS, bounds=None):
+    """Fraction of reflector pixels showing the predicted wall, and the prediction."""
+    image = frame(pl) if image is None else image
+    composite, view = vtkutil.camera_matrices(pl.renderer)
+    surface = vtkutil.world_surface(reflector)
+    centroid = np.array(reflector.GetBounds()).reshape(3, 2).mean(axis=1)
+    pred = roomcheck.predict(
+        composite,
+        view,
+        SIZE,
+        SIZE,
+        vertices=surface.points,
+        faces=surface.regular_faces,
+        normals=surface.point_data["Normals"],
+        centroid=centroid,
+        bounds=scenes.room_bounds(HALF) if bounds is None else bounds,
+    )
+    from scipy import ndimage
+
+    inner = ndimage.binary_erosion(pred.reflector.reshape(SIZE, SIZE), iterations=2).ravel()
+    # Leave out pixels within ~1.5 texels of a wall edge (filtering blends
+    # the two walls there) and the grazing rim where the map is singular.
+    texel = (np.pi / 2) / 128
+    theta = spheremap.reflection_angle_degrees(np.nan_to_num(pred.reflection_eye, nan=1.0))
+    considered = inner & (pred.edge_margin > 1.5 * texel) & (theta < 170)
+    shown = roomcheck.classify(image, palette)
+    assert considered.sum() > 500, "too few reflector pixels to judge"
+    return float(np.mean(shown[considered] == pred.wall[considered])), pred
+
+
+CAMERAS = [
+    [(0.0, 0.0, 4.0), (0, 0, 0), (0, 1, 0)],
+    [(3.0, 2.0, 2.5), (0, 0, 0), (0, 0, 1)],
+    [(-2.5, -3.0, -1.5), (0, 0, 0), (1, 0, 0)],
+]
+
+
+@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("camera", CAMERAS, ids=["front", "oblique", "below"])
+def test_sphere_shows_predicted_walls(method, camera):
+    pl, reflector = room_plotter(method=method)
+    pl.camera_position = camera
+    fraction, _ = match_fraction(pl, reflector)
+    pl.close()
+    assert fraction > 0.985, f"{method}: only {fraction:.4f} of reflector pixels match"
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_reflection_follows_camera_orbit_and_moving_sphere(method):
+    pl, reflector = room_plotter(method=method)
+    pl.camera_position = CAMERAS[0]
+    first, _ = match_fraction(pl, reflector)
+    captures = pl.reflections[reflector].captures
+    pl.camera.azimuth = 70
+    pl.camera.elevation = 25
+    orbit, _ = match_fraction(pl, reflector)
+    if pl.reflections[reflector].options.view_dependent:
+        assert pl.reflections[reflector].captures > captures
+    reflector.position = (2.0, -1.5, 1.0)
+    pl.camera.focal_point = (2.0, -1.5, 1.0)
+    moved, _ = match_fraction(pl, reflector)
+    pl.close()
+    assert min(first, orbit, moved) > 0.985, (first, orbit, moved)
+
+
+def test_added_actor_appears_and_stale_map_is_detected():
+    """Adding an actor recaptures under "auto"; under "once" the check fails."""
+    results = {}
+    for policy in ("auto", "once"):
+        pl, reflector = room_plotter(update=policy)
+        pl.camera_position = CAMERAS[2]  # the -x wall shows in the mirror
+        match_fraction(pl, reflector)
+        # a white panel in front of the -x (red) wall, covering it
+        pl.add_mesh(
+            pv.Plane(center=(-HALF + 0.5, 0, 0), direction=(1, 0, 0), i_size=19.5, j_size=19.5),
+            color=(1.0, 1.0, 1.0),
+            lighting=False,
+        )
+        # red stays in the palette, so a stale map is seen as red, not white
+        palette = [(1.0, 1.0, 1.0), *scenes.WALL_COLORS[1:], scenes.WALL_COLORS[0]]
+        bounds = scenes.room_bounds(HALF)
+        bounds[0] = -HALF + 0.5
+        results[policy], _ = match_fraction(pl, reflector, palette=palette, bounds=bounds)
+        pl.close()
+    assert results["auto"] > 0.985
+    assert results["once"] < 0.95
+
+
+@pytest.mark.parametrize(
+    "make_mesh",
+    [
+        pytest.param(lambda: pv.ParametricTorus(ringradius=1.2, crosssectionradius=0.5), id="torus"),
+        pytest.param("file", id="loaded-mesh"),
+    ],
+)
+def test_non_sphere_reflectors(make_mesh, tmp_path):
+    if make_mesh == "file":
+        blob = pv.Icosphere(radius=1.0, nsub=4)
+        blob.points *= (1.0 + 0.15 * np.sin(3 * blob.points[:, [0]]) * np.cos(2 * blob.points[:, [1]]))
+        path = tmp_path / "blob.ply"
+        blob.save(path)
+        mesh = pv.read(path)
+    else:
+        mesh = make_mesh()
+    pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
+    pl.background_color = (0.0, 0.0, 0.0)
+    scenes.add_room(pl, half_size=HALF)
+    reflector = pl.add_mesh(mesh, dynamic_reflection={"resolution": 128})
+    pl.camera_position = [(0.5, -3.5, 3.0), (0, 0, 0), (0, 0, 1)]
+    fraction, _ = match_fraction(pl, reflector)
+    pl.close()
+    assert fraction > 0.97
+
+
+def test_capture_faces_show_the_walls_their_directions_predict():
+    """Stage 1 and 2 on their own: every atlas and sphere-map texel."""
+    pl, reflector = room_plotter(resolution=64)
+    pl.camera_position = CAMERAS[1]
+    frame(pl)
+    reflection = pl.reflections[reflector]
+    eye_to_world = cube.eye_to_world_from_view_matrix(vtkutil.camera_matrices(pl.renderer)[1])
+    frames = cube.face_frames(eye_to_world)
+    centroid = reflection.centroid()
+
+    atlas = reflection.capture.atlas.read_rgb()[::-1]  # row 0 at the bottom, as GL
+    h, w = atlas.shape[:2]
+    u, v = np.meshgrid((np.arange(w) + 0.5) / w, (np.arange(h) + 0.5) / h)
+    dirs = cube.atlas_to_direction(np.column_stack([u.ravel(), v.ravel()]), reflection.capture.scale, frames)
+    wall, _ = ray_box_exit(np.repeat(centroid[None], len(dirs), 0), dirs, scenes.room_bounds(HALF))
+    shown = roomcheck.classify(atlas, scenes.WALL_COLORS)
+    assert np.mean(shown == wall) > 0.97
+
+    smap = reflection.remap.target.read_rgb()[::-1]
+    n = smap.shape[0]
+    s, t = np.meshgrid((np.arange(n) + 0.5) / n, (np.arange(n) + 0.5) / n)
+    st = np.column_stack([s.ravel(), t.ravel()])
+    inside = np.sum((st - 0.5) ** 2, axis=1) < 0.24
+    dirs = spheremap.spheremap_to_direction(st[inside]) @ eye_to_world.T
+    wall, _ = ray_box_exit(np.repeat(centroid[None], len(dirs), 0), dirs, scenes.room_bounds(HALF))
+    shown = roomcheck.classify(smap.reshape(-1, 3)[inside][None], scenes.WALL_COLORS)
+    assert np.mean(shown == wall) > 0.97
+    pl.close()
+
+
+def test_reflector_never_shows_in_its_own_reflection():
+    # A white, non-mirror reflector: if the capture saw it, the atlas would
+    # be white in every direction (the capture point is inside it).
+    pl, reflector = room_plotter(reflectivity=0.0)
+    reflector.prop.color = (1.0, 1.0, 1.0)
+    pl.camera_position = CAMERAS[0]
+    frame(pl)
+    atlas = pl.reflections[reflector].capture.atlas.read_rgb().reshape(-1, 3)
+    near_white = np.all(atlas > 200, axis=1)
+    pl.close()
+    assert near_white.mean() < 0.001
