@@ -91,7 +91,7 @@ def clipping_range(centroid, bounds_list, *, scale: float = 1.0, floor_ratio: fl
         lo, hi = np.array(b[0::2], dtype=float), np.array(b[1::2], dtype=float)
         if not np.all(np.isfinite(lo)) or np.any(lo > hi):
             continue
-        corners = np.array(np.meshgrid(*zip(lo, hi), indexing="ij")).reshape(3, -1).T
+        corners = np.array(np.meshgrid(*zip(lo, hi, strict=True), indexing="ij")).reshape(3, -1).T
         farthest = max(farthest, float(np.max(np.linalg.norm(corners - c, axis=1))))
         nearest = min(nearest, float(np.linalg.norm(np.clip(c, lo, hi) - c)))
     if farthest == 0.0:

@@ -61,7 +61,9 @@ class ReflectionOptions:
         _check_choice("method", self.method, METHODS)
         _check_choice("update", self.update, UPDATE_POLICIES)
         if self.resolution != "auto":
-            _check_int("resolution", self.resolution, MIN_RESOLUTION, MAX_RESOLUTION, extra='or "auto"')
+            _check_int(
+                "resolution", self.resolution, MIN_RESOLUTION, MAX_RESOLUTION, extra='or "auto"'
+            )
         _check_int("faces_per_frame", self.faces_per_frame, 1, 6)
         _check_int("subdivisions", self.subdivisions, 1, 256)
         if isinstance(self.reflectivity, bool) or not isinstance(self.reflectivity, (int, float)):
@@ -71,11 +73,13 @@ class ReflectionOptions:
             )
         if not 0.0 <= float(self.reflectivity) <= 1.0:
             raise ValueError(
-                f"dynamic_reflection option 'reflectivity' must be in [0, 1], got {self.reflectivity!r}"
+                "dynamic_reflection option 'reflectivity' must be in [0, 1], "
+                f"got {self.reflectivity!r}"
             )
         if not isinstance(self.seam_fix, bool):
             raise TypeError(
-                f"dynamic_reflection option 'seam_fix' must be a bool, got {type(self.seam_fix).__name__}"
+                "dynamic_reflection option 'seam_fix' must be a bool, "
+                f"got {type(self.seam_fix).__name__}"
             )
 
     @property
@@ -91,14 +95,17 @@ def _check_choice(name: str, value: Any, allowed) -> None:
             f"got {type(value).__name__}"
         )
     if value not in allowed:
-        raise ValueError(f"dynamic_reflection option {name!r} must be one of {allowed}, got {value!r}")
+        raise ValueError(
+            f"dynamic_reflection option {name!r} must be one of {allowed}, got {value!r}"
+        )
 
 
 def _check_int(name: str, value: Any, low: int, high: int, extra: str = "") -> None:
     allowed = f"an int from {low} to {high}" + (f" {extra}" if extra else "")
     if isinstance(value, bool) or not isinstance(value, int):
         raise TypeError(
-            f"dynamic_reflection option {name!r} must be {allowed}, got {type(value).__name__} {value!r}"
+            f"dynamic_reflection option {name!r} must be {allowed}, "
+            f"got {type(value).__name__} {value!r}"
         )
     if not low <= value <= high:
         raise ValueError(f"dynamic_reflection option {name!r} must be {allowed}, got {value!r}")

@@ -156,7 +156,9 @@ def _patched_signature(original) -> inspect.Signature:
         default=False,
         annotation="bool | dict | ReflectionOptions",
     )
-    at = next((i for i, p in enumerate(params) if p.kind is inspect.Parameter.VAR_KEYWORD), len(params))
+    at = next(
+        (i for i, p in enumerate(params) if p.kind is inspect.Parameter.VAR_KEYWORD), len(params)
+    )
     return signature.replace(parameters=[*params[:at], new, *params[at:]])
 
 
@@ -200,4 +202,4 @@ def disable() -> None:
         BasePlotter.add_mesh = original
 
 
-__all__ = ["Reflections", "ReflectionOptions", "disable", "enable"]
+__all__ = ["ReflectionOptions", "Reflections", "disable", "enable"]

@@ -117,9 +117,19 @@ class DynamicReflection:
 
     def _scene_key(self, props, eye_to_world, face_size):
         scene = tuple((id(p), p.GetRedrawMTime(), p.GetVisibility()) for p in props)
-        lights = self.renderer.GetLights()
+        # World-space light parameters, not MTimes: VTK touches camera lights
+        # every frame.  A headlight moves with the camera, so it does change
+        # what the environment looks like.
         light_key = tuple(
-            lights.GetItemAsObject(i).GetMTime() for i in range(lights.GetNumberOfItems())
+            (
+                light.GetPosition(),
+                light.GetFocalPoint(),
+                light.GetDiffuseColor(),
+                light.GetIntensity(),
+                light.GetPositional(),
+                light.GetConeAngle(),
+            )
+            for light in world_lights(self.renderer)
         )
         view = np.round(eye_to_world, 9).tobytes() if self.options.view_dependent else b""
         return (

@@ -16,7 +16,9 @@ def disc_polydata(mesh: spheremap.DiscMesh) -> vtk.vtkPolyData:
     points = vtk.vtkPoints()
     points.SetData(numpy_to_vtk(np.ascontiguousarray(mesh.points), deep=True))
     poly.SetPoints(points)
-    offsets = numpy_to_vtkIdTypeArray(np.arange(0, 3 * len(mesh.triangles) + 1, 3, dtype=np.int64), deep=True)
+    offsets = numpy_to_vtkIdTypeArray(
+        np.arange(0, 3 * len(mesh.triangles) + 1, 3, dtype=np.int64), deep=True
+    )
     connectivity = numpy_to_vtkIdTypeArray(mesh.triangles.astype(np.int64).ravel(), deep=True)
     polys = vtk.vtkCellArray()
     polys.SetData(offsets, connectivity)

@@ -73,7 +73,10 @@ def add_demo_scene(plotter, *, method: str = "spheremap") -> object:
         (pv.Cone(center=(-3.0, 0.5, 0.0), direction=(0, 0, 1), height=2.0, radius=0.8), "gold"),
         (pv.Cylinder(center=(0.0, 3.2, 0.0), direction=(0, 0, 1), radius=0.7), "seagreen"),
         (pv.Sphere(radius=0.8, center=(0.5, -3.0, 0.0)), "royalblue"),
-        (pv.ParametricTorus(ringradius=1.0, crosssectionradius=0.3).translate((-2.5, -2.5, 0.0)), "orchid"),
+        (
+            pv.ParametricTorus(ringradius=1.0, crosssectionradius=0.3).translate((-2.5, -2.5, 0.0)),
+            "orchid",
+        ),
     ]
     for mesh, color in objects:
         plotter.add_mesh(mesh, color=color, smooth_shading=True)

@@ -173,7 +173,12 @@ def uninstall(actor, method: str) -> None:
         shader_property.GetFragmentCustomUniforms(),
         shader_property.GetVertexCustomUniforms(),
     ):
-        for name in ("pvenvmapEyeToMap", "pvenvmapParallel", "pvenvmapReflectivity", "pvenvmapScale"):
+        for name in (
+            "pvenvmapEyeToMap",
+            "pvenvmapParallel",
+            "pvenvmapReflectivity",
+            "pvenvmapScale",
+        ):
             uniforms.RemoveUniform(name)
 
 

@@ -190,9 +190,7 @@ def _polar_face(frame: cube.FaceFrame, n: int, rings: int):
     d = frame.forward + ab[:, :1] * frame.right + ab[:, 1:] * frame.up
     idx = np.arange((rings + 1) * sectors).reshape(rings + 1, sectors)
     nxt = np.roll(idx, -1, axis=1)
-    quads = np.column_stack(
-        [idx[:-1].ravel(), nxt[:-1].ravel(), nxt[1:].ravel(), idx[1:].ravel()]
-    )
+    quads = np.column_stack([idx[:-1].ravel(), nxt[:-1].ravel(), nxt[1:].ravel(), idx[1:].ravel()])
     return d, ab, quads, boundary
 
 
@@ -280,9 +278,7 @@ def disc_mesh(*, subdivisions: int = 16, scale: float = 1.0, rings: int | None =
     centre = np.repeat(frames[back].forward[None, :], sectors, axis=0)
     skirt_idx = np.arange(2 * sectors).reshape(2, sectors)
     nxt = np.roll(skirt_idx, -1, axis=1)
-    skirt_quads = np.column_stack(
-        [skirt_idx[0], nxt[0], nxt[1], skirt_idx[1]]
-    )
+    skirt_quads = np.column_stack([skirt_idx[0], nxt[0], nxt[1], skirt_idx[1]])
     emit(
         back,
         np.concatenate([centre, centre]),

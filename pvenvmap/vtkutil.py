@@ -32,5 +32,7 @@ def world_surface(actor) -> pv.PolyData:
         mesh = mesh.extract_surface()
     mesh = mesh.triangulate()
     if "Normals" not in mesh.point_data:
-        mesh = mesh.compute_normals(cell_normals=False, split_vertices=False, auto_orient_normals=False)
+        mesh = mesh.compute_normals(
+            cell_normals=False, split_vertices=False, auto_orient_normals=False
+        )
     return mesh.transform(matrix_to_numpy(actor.GetMatrix()), inplace=False)

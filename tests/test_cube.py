@@ -64,7 +64,7 @@ def test_world_frames_follow_any_view_matrix(q):
     eye_to_world = cube.eye_to_world_from_view_matrix(view)
     assert np.allclose(eye_to_world, rotation, atol=1e-9)
     world = cube.face_frames(eye_to_world)
-    for eye_frame, world_frame in zip(cube.face_frames(), world):
+    for eye_frame, world_frame in zip(cube.face_frames(), world, strict=True):
         # a face's world direction, seen through the view matrix, is its eye direction
         assert np.allclose(view[:3, :3] @ world_frame.forward, eye_frame.forward, atol=1e-9)
         assert np.allclose(view[:3, :3] @ world_frame.up, eye_frame.up, atol=1e-9)

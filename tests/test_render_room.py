@@ -128,14 +128,18 @@ def test_added_actor_appears_and_stale_map_is_detected():
 @pytest.mark.parametrize(
     "make_mesh",
     [
-        pytest.param(lambda: pv.ParametricTorus(ringradius=1.2, crosssectionradius=0.5), id="torus"),
+        pytest.param(
+            lambda: pv.ParametricTorus(ringradius=1.2, crosssectionradius=0.5), id="torus"
+        ),
         pytest.param("file", id="loaded-mesh"),
     ],
 )
 def test_non_sphere_reflectors(make_mesh, tmp_path):
     if make_mesh == "file":
         blob = pv.Icosphere(radius=1.0, nsub=4)
-        blob.points *= (1.0 + 0.15 * np.sin(3 * blob.points[:, [0]]) * np.cos(2 * blob.points[:, [1]]))
+        blob.points *= 1.0 + 0.15 * np.sin(3 * blob.points[:, [0]]) * np.cos(
+            2 * blob.points[:, [1]]
+        )
         path = tmp_path / "blob.ply"
         blob.save(path)
         mesh = pv.read(path)
@@ -164,7 +168,9 @@ def test_capture_faces_show_the_walls_their_directions_predict():
     atlas = reflection.capture.atlas.read_rgb()[::-1]  # row 0 at the bottom, as GL
     h, w = atlas.shape[:2]
     u, v = np.meshgrid((np.arange(w) + 0.5) / w, (np.arange(h) + 0.5) / h)
-    dirs = cube.atlas_to_direction(np.column_stack([u.ravel(), v.ravel()]), reflection.capture.scale, frames)
+    dirs = cube.atlas_to_direction(
+        np.column_stack([u.ravel(), v.ravel()]), reflection.capture.scale, frames
+    )
     wall, _ = ray_box_exit(np.repeat(centroid[None], len(dirs), 0), dirs, scenes.room_bounds(HALF))
     shown = roomcheck.classify(atlas, scenes.WALL_COLORS)
     assert np.mean(shown == wall) > 0.97

@@ -59,13 +59,11 @@ def test_every_vertex_sits_where_its_direction_maps(subdivisions):
     xy = mesh.points[:, :2]
     rho = np.linalg.norm(xy, axis=1)
     regular = (mesh.directions[:, 2] > -1 + 1e-9) & (rho <= 1 + 1e-12)
-    assert np.allclose(0.5 + 0.5 * xy[regular], spheremap.direction_to_spheremap(mesh.directions[regular]))
-    # texture coordinates point at each vertex's direction in the atlas
-    assert np.allclose(mesh.tcoords, cube.direction_to_atlas(mesh.directions, scale), atol=1e-12) or (
-        np.allclose(
-            cube.atlas_to_direction(mesh.tcoords, scale), mesh.directions, atol=1e-9
-        )
+    assert np.allclose(
+        0.5 + 0.5 * xy[regular], spheremap.direction_to_spheremap(mesh.directions[regular])
     )
+    # texture coordinates point at each vertex's direction in the atlas
+    assert np.allclose(cube.atlas_to_direction(mesh.tcoords, scale), mesh.directions, atol=1e-9)
     # the singular direction unwraps onto the rim (and the skirt beyond it)
     singular = mesh.directions[:, 2] < -1 + 1e-9
     assert np.all(rho[singular] >= 1 - 1e-12)
@@ -99,14 +97,18 @@ def interpolated_lookup_error(subdivisions, dirs, scale):
     )
     out = np.full(len(dirs), np.nan)
     for i, p in enumerate(spheremap.direction_to_disc(dirs)):
-        a = ((v1[:, 1] - v2[:, 1]) * (p[0] - v2[:, 0]) + (v2[:, 0] - v1[:, 0]) * (p[1] - v2[:, 1]))
-        b = ((v2[:, 1] - v0[:, 1]) * (p[0] - v2[:, 0]) + (v0[:, 0] - v2[:, 0]) * (p[1] - v2[:, 1]))
+        a = (v1[:, 1] - v2[:, 1]) * (p[0] - v2[:, 0]) + (v2[:, 0] - v1[:, 0]) * (p[1] - v2[:, 1])
+        b = (v2[:, 1] - v0[:, 1]) * (p[0] - v2[:, 0]) + (v0[:, 0] - v2[:, 0]) * (p[1] - v2[:, 1])
         a, b = a / denom, b / denom
         c = 1 - a - b
         k = np.flatnonzero((a >= -1e-9) & (b >= -1e-9) & (c >= -1e-9))
         assert len(k), "a direction fell outside every disc triangle"
         t = mesh.triangles[k[0]]
-        uv = a[k[0]] * mesh.tcoords[t[0]] + b[k[0]] * mesh.tcoords[t[1]] + c[k[0]] * mesh.tcoords[t[2]]
+        uv = (
+            a[k[0]] * mesh.tcoords[t[0]]
+            + b[k[0]] * mesh.tcoords[t[1]]
+            + c[k[0]] * mesh.tcoords[t[2]]
+        )
         looked_up = cube.atlas_to_direction(uv[None], scale)[0]
         out[i] = np.degrees(np.arccos(np.clip(looked_up @ dirs[i], -1, 1)))
     return out

@@ -1,4 +1,7 @@
-"""Shared fixtures: off-screen rendering, and any VTK warning or error fails the test."""
+"""Shared test set-up: off-screen rendering, and any VTK warning or error fails the test.
+
+At the repository root so that it also covers the doctests in ``pvenvmap/``.
+"""
 
 from __future__ import annotations
 
@@ -6,9 +9,9 @@ import os
 
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
-import pytest  # noqa: E402
-import pyvista as pv  # noqa: E402
-import vtk  # noqa: E402
+import pytest
+import pyvista as pv
+import vtk
 
 pv.OFF_SCREEN = True
 
@@ -19,8 +22,7 @@ class _VtkMessages:
         window = vtk.vtkOutputWindow.GetInstance()
         self._window = window
         self._tags = [
-            window.AddObserver(event, self._record)
-            for event in ("ErrorEvent", "WarningEvent")
+            window.AddObserver(event, self._record) for event in ("ErrorEvent", "WarningEvent")
         ]
 
     def _record(self, _obj, event, message=None) -> None:

@@ -1,0 +1,90 @@
+"""Command line: ``pvenvmap demo``."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+
+
+def _has_display() -> bool:
+    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")) or sys.platform in (
+        "win32",
+        "darwin",
+    )
+
+
+def render_demo(
+    *,
+    output: str = "pvenvmap-demo.png",
+    gif: str | None = None,
+    method: str = "spheremap",
+    window_size=(800, 600),
+    frames: int = 36,
+    show: bool = False,
+) -> None:
+    """Render the built-in scene: a mirror sphere among coloured objects.
+
+    Parameters
+    ----------
+    output : str
+        PNG written from the first view.
+    gif : str, optional
+        Also write an orbit of ``frames`` frames as a GIF.
+    method : str
+        A :data:`pvenvmap.METHODS` entry.
+    window_size : (2,) int
+    frames : int
+    show : bool
+        Open an interactive window afterwards.
+    """
+    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+    import pyvista as pv
+
+    import pvenvmap  # noqa: F401
+    from pvenvmap.scenes import add_demo_scene
+
+    pl = pv.Plotter(off_screen=True, window_size=list(window_size))
+    add_demo_scene(pl, method=method)
+    pl.camera_position = [(7.5, -6.0, 4.0), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
+    pl.screenshot(output)
+    print(f"wrote {output}")
+    if gif:
+        pl.open_gif(gif)
+        for _ in range(frames):
+            pl.camera.azimuth += 360.0 / frames
+            pl.write_frame()
+        print(f"wrote {gif}")
+    pl.close()
+    if show:
+        pl = pv.Plotter()
+        add_demo_scene(pl, method=method)
+        pl.show()
+
+
+def main(argv=None) -> int:
+    """Entry point of the ``pvenvmap`` command."""
+    from pvenvmap.options import METHODS
+
+    parser = argparse.ArgumentParser(prog="pvenvmap", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    demo = sub.add_parser(
+        "demo", help="render the built-in scene to an image (and a window if there is a display)"
+    )
+    demo.add_argument("--output", default="pvenvmap-demo.png", help="PNG to write")
+    demo.add_argument("--gif", default=None, help="also write an orbit GIF here")
+    demo.add_argument("--method", default="spheremap", choices=METHODS)
+    demo.add_argument("--no-window", action="store_true", help="never open a window")
+    args = parser.parse_args(argv)
+    if args.command == "demo":
+        render_demo(
+            output=args.output,
+            gif=args.gif,
+            method=args.method,
+            show=_has_display() and not args.no_window,
+        )
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    raise SystemExit(main())

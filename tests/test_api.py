@@ -1,0 +1,148 @@
+"""The user-facing API: the keyword, its options, its lifecycle."""
+
+from __future__ import annotations
+
+import inspect
+
+import numpy as np
+import pytest
+import pyvista as pv
+
+import pvenvmap
+from pvenvmap.options import ReflectionOptions, parse_options
+
+
+def test_add_mesh_signature_and_docstring_are_honest():
+    signature = inspect.signature(pv.Plotter.add_mesh)
+    param = signature.parameters["dynamic_reflection"]
+    assert param.kind is inspect.Parameter.KEYWORD_ONLY
+    assert param.default is False
+    assert "dynamic_reflection : bool | dict" in pv.Plotter.add_mesh.__doc__
+    # the original parameters are all still there
+    original = inspect.signature(pv.Plotter.add_mesh.__pvenvmap_original__)
+    assert set(original.parameters) < set(signature.parameters)
+
+
+def test_enable_is_idempotent_and_disable_restores():
+    patched = pv.Plotter.add_mesh
+    pvenvmap.enable()
+    assert pv.Plotter.add_mesh is patched
+    pvenvmap.disable()
+    try:
+        assert "dynamic_reflection" not in inspect.signature(pv.Plotter.add_mesh).parameters
+    finally:
+        pvenvmap.enable()
+    assert "dynamic_reflection" in inspect.signature(pv.Plotter.add_mesh).parameters
+
+
+@pytest.mark.parametrize(
+    ("value", "error", "match"),
+    [
+        ("yes", TypeError, "dynamic_reflection must be a bool"),
+        ({"method": "raytrace"}, ValueError, "'method' must be one of"),
+        ({"method": 3}, TypeError, "'method' must be a str"),
+        ({"resolution": 3}, ValueError, "'resolution' must be an int from 8"),
+        ({"resolution": 64.0}, TypeError, "'resolution' must be an int"),
+        ({"resolution": True}, TypeError, "'resolution'"),
+        ({"update": "sometimes"}, ValueError, "'update' must be one of"),
+        ({"reflectivity": 1.5}, ValueError, "'reflectivity' must be in"),
+        ({"faces_per_frame": 0}, ValueError, "'faces_per_frame'"),
+        ({"colour": 1}, ValueError, "unknown dynamic_reflection option"),
+        ({"seam_fix": 1}, TypeError, "'seam_fix' must be a bool"),
+    ],
+)
+def test_bad_options_raise_naming_the_option(value, error, match):
+    with pytest.raises(error, match=match):
+        parse_options(value)
+    pl = pv.Plotter(off_screen=True)
+    with pytest.raises(error, match=match):
+        pl.add_mesh(pv.Sphere(), dynamic_reflection=value)
+    assert len(pl.renderer.actors) == 0  # nothing half-added
+    pl.close()
+
+
+def test_options_forms():
+    assert parse_options(True) == ReflectionOptions()
+    assert parse_options(False) is None
+    assert parse_options({"method": "cubemap"}).view_dependent is False
+    options = ReflectionOptions(resolution=64)
+    assert parse_options(options) is options
+
+
+def test_plain_add_mesh_is_untouched(plotter):
+    actor = plotter.add_mesh(pv.Sphere())
+    assert actor not in plotter.reflections
+    assert len(plotter.reflections) == 0
+
+
+def test_remove_actor_and_close_release_everything():
+    pl = pv.Plotter(off_screen=True, window_size=(120, 120))
+    pl.add_mesh(pv.Cube(center=(3, 0, 0)), color="red")
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
+    pl.screenshot()
+    reflection = pl.reflections[actor]
+    assert reflection.capture.atlas.size != (0, 0)
+    assert actor.GetShaderProperty().GetNumberOfShaderReplacements() > 0
+    assert pl.renderer.HasObserver("StartEvent")
+    pl.remove_actor(actor)
+    assert actor not in pl.reflections
+    assert reflection.capture.atlas.size == (0, 0)
+    assert actor.GetShaderProperty().GetNumberOfShaderReplacements() == 0
+    assert not pl.renderer.HasObserver("StartEvent")
+    pl.render()  # still renders fine without it
+
+    other = pl.add_mesh(pv.Sphere(center=(0, 0, 2)), dynamic_reflection={"method": "cubemap"})
+    pl.render()
+    pl.screenshot()
+    kept = pl.reflections[other]
+    pl.close()
+    assert kept.capture.atlas.size == (0, 0)
+    assert other.GetShaderProperty().GetNumberOfShaderReplacements() == 0
+
+
+def test_reflection_is_not_a_black_image(plotter):
+    plotter.background_color = (0.2, 0.3, 0.4)
+    plotter.add_mesh(pv.Cube(center=(3, 0, 0)), color="red", lighting=False)
+    plotter.add_mesh(pv.Sphere(), dynamic_reflection=True)
+    plotter.camera_position = [(0, -4, 0), (0, 0, 0), (0, 0, 1)]
+    image = plotter.screenshot()
+    centre = image[90:110, 90:110].reshape(-1, 3)
+    # the mirror shows the background colour straight back, not black
+    assert np.allclose(centre.mean(axis=0), [0.2 * 255, 0.3 * 255, 0.4 * 255], atol=6)
+
+
+def test_no_recapture_when_nothing_changed(plotter):
+    plotter.add_mesh(pv.Cube(center=(3, 0, 0)), color="red")
+    actor = plotter.add_mesh(pv.Sphere(), dynamic_reflection=True)
+    plotter.screenshot()
+    reflection = plotter.reflections[actor]
+    before = reflection.captures
+    for _ in range(3):
+        plotter.render()
+    assert reflection.captures == before
+    plotter.reflections.request_update()
+    plotter.render()
+    assert reflection.captures == before + 1
+
+
+def test_time_slicing_spreads_faces_over_frames(plotter):
+    plotter.add_mesh(pv.Cube(center=(3, 0, 0)), color="red")
+    actor = plotter.add_mesh(
+        pv.Sphere(), dynamic_reflection={"faces_per_frame": 2, "update": "always"}
+    )
+    plotter.screenshot()
+    reflection = plotter.reflections[actor]
+    faces = reflection.capture.faces_rendered
+    assert faces == 2 and reflection.captures == 0
+    plotter.render()
+    plotter.render()
+    assert reflection.capture.faces_rendered == 6 and reflection.captures == 1
+
+
+def test_oversized_resolution_warns_and_clamps():
+    pl = pv.Plotter(off_screen=True, window_size=(100, 80))
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection={"resolution": 512})
+    with pytest.warns(UserWarning, match="resolution 512 exceeds"):
+        pl.screenshot()
+    assert pl.reflections[actor].capture.face_size == 80
+    pl.close()
