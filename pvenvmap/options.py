@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 from typing import Any
 
-METHODS = ("spheremap", "spheremap_vertex", "cubemap")
+METHODS = ("spheremap", "spheremap_vertex", "cubemap", "pbr_static")
 """Reflection methods; the first is the default (the seed's, per fragment)."""
 
 VIEW_DEPENDENT_METHODS = ("spheremap", "spheremap_vertex")
@@ -26,7 +26,9 @@ class ReflectionOptions:
         ``"spheremap_vertex"`` (the seed's per-vertex texgen) or
         ``"cubemap"`` (the six faces looked up per fragment with
         ``reflect()``; view-independent, so turning the camera does not
-        recapture).
+        recapture) or ``"pbr_static"`` (the baseline: VTK's own PBR
+        environment texture, metallic 1, roughness 0, captured once from the
+        centroid and never updated).
     resolution : int or "auto", default: "auto"
         Cube-face edge in pixels.  ``"auto"`` follows the reflector's size on
         screen (half its diameter in pixels, as a power of two from 32 to

@@ -20,6 +20,7 @@ from . import cube, shaders
 from .capture import CubeCapture, clipping_range, scene_props, world_lights
 from .options import ReflectionOptions
 from .remap import DiscRemap
+from .static_pbr import StaticEnvironment, gl_cube_frames
 
 AUTO_MIN_FACE = 32
 AUTO_MAX_FACE = 512
@@ -76,6 +77,7 @@ class DynamicReflection:
         self.capture = CubeCapture(self.window)
         self.remap = DiscRemap(self.window, self.capture.atlas) if options.view_dependent else None
         self.map_target = self.remap.target if self.remap else self.capture.atlas
+        self.static = StaticEnvironment(renderer, actor) if options.method == "pbr_static" else None
         self.captures = 0
         self._key = None
         self._pending_faces: list[int] = []
@@ -83,11 +85,12 @@ class DynamicReflection:
         self._map_frame = np.eye(3)
         self._pending_frame = np.eye(3)
         self._warned_size = False
-        shaders.install(actor, options.method)
-        prop = actor.GetProperty()
-        prop.LightingOn()
-        prop.SetTexture(shaders.TEXTURE_NAME, self.map_target.texture)
-        self._set_uniforms(np.eye(3), scale=1.0)
+        if self.static is None:
+            shaders.install(actor, options.method)
+            prop = actor.GetProperty()
+            prop.LightingOn()
+            prop.SetTexture(shaders.TEXTURE_NAME, self.map_target.texture)
+            self._set_uniforms(np.eye(3), scale=1.0)
 
     # -- what the map depends on -------------------------------------------------
     def centroid(self) -> np.ndarray:
@@ -150,7 +153,7 @@ class DynamicReflection:
         policy = self.options.update
         if policy == "always":
             return True
-        if policy in ("once", "manual"):
+        if policy in ("once", "manual") or self.static is not None:
             return self._requested
         return self._requested or key != self._key
 
@@ -174,10 +177,17 @@ class DynamicReflection:
             self._render_faces(props, face_size, faces)
             if not self._pending_faces:
                 self._finish_capture(face_size)
-        self._set_uniforms(self._map_frame.T @ eye_to_world, scale=self.capture.scale)
+        if self.static is None:
+            self._set_uniforms(self._map_frame.T @ eye_to_world, scale=self.capture.scale)
+
+    def _frames(self):
+        if self.static is not None:
+            return gl_cube_frames()
+        return cube.face_frames(self._pending_frame)
 
     def _render_faces(self, props, face_size, faces) -> None:
-        scale = cube.fov_scale(face_size) if self.options.seam_fix else 1.0
+        widen = self.options.seam_fix and self.static is None
+        scale = cube.fov_scale(face_size) if widen else 1.0
         if self.capture.face_size not in (0, face_size):
             faces = list(range(6))  # a new atlas size invalidates every face
             self._pending_faces = []
@@ -187,7 +197,7 @@ class DynamicReflection:
             lights=world_lights(self.renderer),
             background=self.renderer.GetBackground(),
             centroid=centroid,
-            frames=cube.face_frames(self._pending_frame),
+            frames=self._frames(),
             face_size=face_size,
             scale=scale,
             clip=clipping_range(centroid, [p.GetBounds() for p in props], scale=scale),
@@ -195,6 +205,9 @@ class DynamicReflection:
         )
 
     def _finish_capture(self, face_size: int) -> None:
+        if self.static is not None:
+            # The baseline is a plain cube map: no margin, read back once.
+            self.static.load(self.capture.atlas.read_rgb())
         if self.remap is not None:
             self.remap.set_mesh(self.options.subdivisions, self.capture.scale)
             size = min(2 * face_size, min(self.window.GetSize()))
@@ -213,8 +226,11 @@ class DynamicReflection:
 
     def release(self) -> None:
         """Undo everything: shaders, texture, GL resources."""
-        shaders.uninstall(self.actor, self.options.method)
-        self.actor.GetProperty().RemoveTexture(shaders.TEXTURE_NAME)
+        if self.static is not None:
+            self.static.release()
+        else:
+            shaders.uninstall(self.actor, self.options.method)
+            self.actor.GetProperty().RemoveTexture(shaders.TEXTURE_NAME)
         self.capture.release()
         if self.remap is not None:
             self.remap.release()

@@ -25,9 +25,19 @@ def camera_matrices(renderer) -> tuple[np.ndarray, np.ndarray]:
     return matrix_to_numpy(composite), matrix_to_numpy(camera.GetViewTransformMatrix())
 
 
+POINT_IDS = "pvenvmap_point_ids"
+CELL_IDS = "pvenvmap_cell_ids"
+
+
 def world_surface(actor) -> pv.PolyData:
-    """The actor's triangulated surface in world coordinates, with point normals."""
-    mesh = pv.wrap(actor.GetMapper().GetInput())
+    """The actor's triangulated surface in world coordinates, with point normals.
+
+    The point and cell arrays :data:`POINT_IDS` and :data:`CELL_IDS` give each
+    output point and triangle's index in the mapper's input.
+    """
+    mesh = pv.wrap(actor.GetMapper().GetInput()).copy()
+    mesh.point_data[POINT_IDS] = np.arange(mesh.n_points)
+    mesh.cell_data[CELL_IDS] = np.arange(mesh.n_cells)
     if not isinstance(mesh, pv.PolyData):
         mesh = mesh.extract_surface()
     mesh = mesh.triangulate()

@@ -14,6 +14,7 @@ from pvenvmap.rays import ray_box_exit
 SIZE = 160
 HALF = 10.0
 METHODS = list(pvenvmap.METHODS)
+LIVE_METHODS = [m for m in METHODS if m != "pbr_static"]
 
 
 def room_plotter(**reflection):
@@ -84,7 +85,7 @@ def test_sphere_shows_predicted_walls(method, camera):
     assert fraction > 0.985, f"{method}: only {fraction:.4f} of reflector pixels match"
 
 
-@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("method", LIVE_METHODS)
 def test_reflection_follows_camera_orbit_and_moving_sphere(method):
     pl, reflector = room_plotter(method=method)
     pl.camera_position = CAMERAS[0]
@@ -100,6 +101,19 @@ def test_reflection_follows_camera_orbit_and_moving_sphere(method):
     moved, _ = match_fraction(pl, reflector)
     pl.close()
     assert min(first, orbit, moved) > 0.985, (first, orbit, moved)
+
+
+def test_static_baseline_is_captured_once_and_stays_right_under_orbit():
+    pl, reflector = room_plotter(method="pbr_static")
+    pl.camera_position = CAMERAS[0]
+    first, _ = match_fraction(pl, reflector)
+    pl.camera.azimuth = 70
+    orbit, _ = match_fraction(pl, reflector)
+    reflector.position = (0.5, 0.0, 0.0)
+    frame(pl)
+    assert pl.reflections[reflector].captures == 1
+    pl.close()
+    assert min(first, orbit) > 0.985
 
 
 def test_added_actor_appears_and_stale_map_is_detected():
