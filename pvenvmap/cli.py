@@ -75,7 +75,16 @@ def main(argv=None) -> int:
     demo.add_argument("--gif", default=None, help="also write an orbit GIF here")
     demo.add_argument("--method", default="spheremap", choices=METHODS)
     demo.add_argument("--no-window", action="store_true", help="never open a window")
+    chart = sub.add_parser(
+        "chart", help="error against frame time for every method (PNG, CSV, JSON)"
+    )
+    chart.add_argument("--quick", action="store_true", help="a CI-sized run")
+    chart.add_argument("--output-dir", default="chart", help="where to write chart.png/.csv/.json")
     args = parser.parse_args(argv)
+    if args.command == "chart":
+        from pvenvmap.chart import main as chart_main
+
+        return chart_main(quick=args.quick, output_dir=args.output_dir)
     if args.command == "demo":
         render_demo(
             output=args.output,

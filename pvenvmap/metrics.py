@@ -8,6 +8,8 @@ grazing rim of a sphere map.
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 
 BAND_EDGES = np.arange(0.0, 181.0, 30.0)
@@ -89,7 +91,7 @@ def by_band(values, angles, edges=BAND_EDGES, reducer=np.mean) -> list[float]:
     values = np.asarray(values, float)
     angles = np.asarray(angles, float)
     out = []
-    for lo, hi in zip(edges[:-1], edges[1:], strict=True):
+    for lo, hi in itertools.pairwise(edges):
         sel = (angles >= lo) & (angles < hi if hi < edges[-1] else angles <= hi)
         out.append(float(reducer(values[sel])) if sel.any() else float("nan"))
     return out

@@ -36,8 +36,20 @@ class Hits(NamedTuple):
 
 
 def make_mesh(vertices, faces) -> trimesh.Trimesh:
-    """A trimesh for ray casting (no processing, so indices stay as given)."""
-    return trimesh.Trimesh(np.asarray(vertices, float), np.asarray(faces, np.int64), process=False)
+    """A trimesh for ray casting (no processing, so indices stay as given).
+
+    The mesh is stored centred and scaled to unit size: Embree works in
+    float32 with fixed tolerances, and misses every hit on a scene 1e-6
+    units across.  :func:`first_hits` maps rays in and points out.
+    """
+    vertices = np.asarray(vertices, float)
+    center = 0.5 * (vertices.min(axis=0) + vertices.max(axis=0)) if len(vertices) else np.zeros(3)
+    size = float(np.max(vertices.max(axis=0) - vertices.min(axis=0))) if len(vertices) else 1.0
+    size = size if size > 0 else 1.0
+    mesh = trimesh.Trimesh((vertices - center) / size, np.asarray(faces, np.int64), process=False)
+    mesh.metadata["pvenvmap_center"] = center
+    mesh.metadata["pvenvmap_size"] = size
+    return mesh
 
 
 def first_hits(mesh: trimesh.Trimesh, origins, directions, vertex_normals=None) -> Hits:
@@ -54,6 +66,8 @@ def first_hits(mesh: trimesh.Trimesh, origins, directions, vertex_normals=None) 
     -------
     Hits
     """
+    center = mesh.metadata.get("pvenvmap_center", np.zeros(3))
+    size = mesh.metadata.get("pvenvmap_size", 1.0)
     origins = np.asarray(origins, dtype=float)
     directions = np.asarray(directions, dtype=float)
     n = len(origins)
@@ -61,10 +75,10 @@ def first_hits(mesh: trimesh.Trimesh, origins, directions, vertex_normals=None) 
     points = np.full((n, 3), np.nan)
     if n and len(mesh.faces):
         locations, ray_index, tri_index = mesh.ray.intersects_location(
-            origins, directions, multiple_hits=False
+            (origins - center) / size, directions, multiple_hits=False
         )
         triangle[ray_index] = tri_index
-        points[ray_index] = locations
+        points[ray_index] = locations * size + center
     hit = triangle >= 0
     distance = np.full(n, np.inf)
     distance[hit] = np.linalg.norm(points[hit] - origins[hit], axis=1)
@@ -75,7 +89,7 @@ def first_hits(mesh: trimesh.Trimesh, origins, directions, vertex_normals=None) 
             nrm = mesh.face_normals[tri]
         else:
             corners = mesh.vertices[mesh.faces[tri]]
-            bary = trimesh.triangles.points_to_barycentric(corners, points[hit])
+            bary = trimesh.triangles.points_to_barycentric(corners, (points[hit] - center) / size)
             vn = np.asarray(vertex_normals, dtype=float)[mesh.faces[tri]]
             nrm = np.einsum("ij,ijk->ik", bary, vn)
         nrm = nrm / np.linalg.norm(nrm, axis=1, keepdims=True)

@@ -79,7 +79,8 @@ class SceneMesh:
         if self.point_colors is None and self.texture is None:
             return np.repeat(self.color[None], len(triangle), axis=0)
         corners = self.vertices[self.faces[triangle]]
-        bary = trimesh.triangles.points_to_barycentric(corners, points)
+        scale = float(np.max(np.ptp(self.vertices, axis=0))) or 1.0
+        bary = trimesh.triangles.points_to_barycentric(corners / scale, points / scale)
         if self.point_colors is not None:
             return np.einsum("ij,ijk->ik", bary, self.point_colors[self.faces[triangle]])
         uv = np.einsum("ij,ijk->ik", bary, self.tcoords[self.faces[triangle]])

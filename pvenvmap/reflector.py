@@ -16,8 +16,9 @@ import warnings
 
 import numpy as np
 
-from . import cube, shaders
+from . import cube, diagnostics, shaders
 from .capture import CubeCapture, clipping_range, scene_props, world_lights
+from .gl import RenderTarget, blit, saved_framebuffers
 from .options import ReflectionOptions
 from .remap import DiscRemap
 from .static_pbr import StaticEnvironment, gl_cube_frames
@@ -76,7 +77,13 @@ class DynamicReflection:
         self.window = renderer.GetRenderWindow()
         self.capture = CubeCapture(self.window)
         self.remap = DiscRemap(self.window, self.capture.atlas) if options.view_dependent else None
-        self.map_target = self.remap.target if self.remap else self.capture.atlas
+        if self.remap is not None:
+            self.map_target = self.remap.target
+        else:
+            # The cube map shows the atlas itself; a separate copy, refreshed
+            # when a capture completes, keeps a time-sliced update from
+            # showing half old, half new faces.
+            self.map_target = RenderTarget(self.window, depth=False)
         self.static = StaticEnvironment(renderer, actor) if options.method == "pbr_static" else None
         self.captures = 0
         self._key = None
@@ -85,6 +92,10 @@ class DynamicReflection:
         self._map_frame = np.eye(3)
         self._pending_frame = np.eye(3)
         self._warned_size = False
+        self._warned: set[str] = set()
+        self._radius_key = None
+        self._radius_value = 0.0
+        self._shape_checked_mtime = -1
         if self.static is None:
             shaders.install(actor, options.method)
             prop = actor.GetProperty()
@@ -99,8 +110,17 @@ class DynamicReflection:
         return 0.5 * (b[0::2] + b[1::2])
 
     def _radius(self) -> float:
-        b = np.array(self.actor.GetBounds(), dtype=float)
-        return 0.5 * float(np.linalg.norm(b[1::2] - b[0::2]))
+        """Bounding-sphere radius about the centroid (world units), cached."""
+        key = (self.actor.GetMTime(), self.actor.GetMapper().GetInput().GetMTime())
+        if key != self._radius_key:
+            points = _world_points(self.actor)
+            self._radius_value = (
+                float(np.max(np.linalg.norm(points - self.centroid(), axis=1)))
+                if len(points)
+                else 0.0
+            )
+            self._radius_key = key
+        return self._radius_value
 
     def face_size(self) -> int:
         """Face edge in pixels for the next capture."""
@@ -151,9 +171,11 @@ class DynamicReflection:
 
     def _wants_capture(self, key) -> bool:
         policy = self.options.update
+        if self.static is not None:
+            return self._requested  # the baseline is captured once, by definition
         if policy == "always":
             return True
-        if policy in ("once", "manual") or self.static is not None:
+        if policy in ("once", "manual"):
             return self._requested
         return self._requested or key != self._key
 
@@ -167,6 +189,11 @@ class DynamicReflection:
         face_size = self.face_size()
         key = self._scene_key(props, eye_to_world, face_size)
         if not self._pending_faces and self._wants_capture(key):
+            self.check_scene(props)
+            shape_mtime = self.actor.GetMapper().GetInput().GetMTime()
+            if shape_mtime != self._shape_checked_mtime:
+                self._shape_checked_mtime = shape_mtime
+                self.check_shape()
             self._pending_faces = list(range(6))
             self._pending_frame = eye_to_world if self.options.view_dependent else np.eye(3)
             self._requested = False
@@ -208,6 +235,11 @@ class DynamicReflection:
         if self.static is not None:
             # The baseline is a plain cube map: no margin, read back once.
             self.static.load(self.capture.atlas.read_rgb())
+        elif self.remap is None:
+            atlas = self.capture.atlas
+            self.map_target.ensure_size(*atlas.size)
+            with saved_framebuffers(self.window) as state:
+                blit(state, atlas, self.map_target, (0, 0, *atlas.size), (0, 0, *atlas.size))
         if self.remap is not None:
             self.remap.set_mesh(self.options.subdivisions, self.capture.scale)
             size = min(2 * face_size, min(self.window.GetSize()))
@@ -234,6 +266,86 @@ class DynamicReflection:
         self.capture.release()
         if self.remap is not None:
             self.remap.release()
+        elif self.static is None:
+            self.map_target.release()
+
+    # -- warnings ---------------------------------------------------------------------
+    def check_scene(self, props) -> None:
+        """Warn once per cause where the reflection is known to be wrong."""
+        centroid, radius = self.centroid(), self._radius()
+        near = diagnostics.NEAR_RATIO * radius
+        ratio = np.inf
+        for prop in props:
+            if diagnostics.bounds_distance(centroid, prop.GetBounds()) >= near:
+                continue
+            ratio = min(ratio, _surface_distance(prop, centroid) / radius)
+        if ratio < diagnostics.NEAR_RATIO:
+            self._warn_once(
+                "near",
+                f"an object is {ratio:.2f} reflector radii from the reflector's centroid: an "
+                "environment map shows it without parallax, so its reflection is misplaced "
+                "(see docs/accuracy.md, 'objects near the reflector')",
+            )
+        camera = np.asarray(self.renderer.GetActiveCamera().GetPosition())
+        if np.linalg.norm(camera - centroid) < radius:
+            self._warn_once(
+                "camera",
+                "the camera is inside the reflector's bounding sphere: the reflection of a "
+                "surface seen from inside is not meaningful",
+            )
+
+    def check_shape(self) -> None:
+        """Warn if the reflector is concave (it would see itself)."""
+        from .vtkutil import world_surface
+
+        surface = world_surface(self.actor)
+        seen = diagnostics.self_visibility(
+            surface.points,
+            surface.regular_faces,
+            surface.point_data["Normals"],
+            closed=surface.n_open_edges == 0,
+        )
+        if seen > 0.02:
+            self._warn_once(
+                "concave",
+                f"the reflector is concave ({seen:.0%} of sampled mirror rays hit it again): "
+                "an environment map cannot show its self-reflections",
+            )
+
+    def _warn_once(self, cause: str, message: str) -> None:
+        if cause not in self._warned:
+            self._warned.add(cause)
+            warnings.warn(message, diagnostics.ReflectionAccuracyWarning, stacklevel=3)
+
+
+def _world_points(actor) -> np.ndarray:
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    data = actor.GetMapper().GetInput()
+    if data is None or not hasattr(data, "GetPoints") or data.GetPoints() is None:
+        return np.zeros((0, 3))
+    points = vtk_to_numpy(data.GetPoints().GetData()).astype(float)
+    matrix = _to_numpy(actor.GetMatrix())
+    return points @ matrix[:3, :3].T + matrix[:3, 3]
+
+
+def _surface_distance(prop, point) -> float:
+    """Distance from a world point to an actor's surface (vtkCellLocator)."""
+    import vtk
+
+    data = prop.GetMapper().GetInput() if prop.IsA("vtkActor") and prop.GetMapper() else None
+    if data is None or data.GetNumberOfCells() == 0:
+        return diagnostics.bounds_distance(point, prop.GetBounds())
+    matrix = _to_numpy(prop.GetMatrix())
+    inverse = np.linalg.inv(matrix)
+    local = inverse[:3, :3] @ np.asarray(point, float) + inverse[:3, 3]
+    locator = vtk.vtkCellLocator()
+    locator.SetDataSet(data)
+    locator.BuildLocator()
+    closest = [0.0, 0.0, 0.0]
+    locator.FindClosestPoint(list(local), closest, vtk.mutable(0), vtk.mutable(0), vtk.mutable(0.0))
+    world = matrix[:3, :3] @ np.asarray(closest) + matrix[:3, 3]
+    return float(np.linalg.norm(world - point))
 
 
 def _to_numpy(matrix) -> np.ndarray:

@@ -85,3 +85,81 @@ def add_demo_scene(plotter, *, method: str = "spheremap") -> object:
         pv.Sphere(radius=1.2, theta_resolution=96, phi_resolution=96),
         dynamic_reflection={"method": method},
     )
+
+
+def direction_sky(
+    radius: float = 40.0, center=(0.0, 0.0, 0.0), resolution: int = 180
+) -> pv.PolyData:
+    """A sphere coloured by direction from its centre: ``rgb = (1 + d) / 2``.
+
+    Seen in a mirror centred on ``center``, each pixel's colour encodes the
+    direction the reflection looked up (:func:`pvenvmap.metrics.decode_direction`).
+    """
+    sky = pv.Sphere(
+        radius=radius, center=center, theta_resolution=resolution, phi_resolution=resolution
+    )
+    d = (sky.points - np.asarray(center)) / radius
+    sky.point_data["rgb"] = np.round((0.5 + 0.5 * d) * 255).astype(np.uint8)
+    return sky
+
+
+CHART_SCENES = ("far", "near", "concave", "two")
+
+
+def add_chart_scene(plotter, name: str, options: dict) -> list:
+    """One of the chart's scenes, unlit so the ray-traced truth applies.
+
+    Parameters
+    ----------
+    plotter : pyvista.Plotter
+    name : {"far", "near", "concave", "two"}
+        ``far``: a sphere in a large room with distant objects; ``near``:
+        objects within two radii of the sphere; ``concave``: a bowl that
+        sees itself; ``two``: two spheres that see each other.
+    options : dict
+        ``dynamic_reflection`` options for the reflectors.
+
+    Returns
+    -------
+    list of pyvista.Actor
+        The reflectors.
+    """
+    if name not in CHART_SCENES:
+        raise ValueError(f"scene must be one of {CHART_SCENES}, got {name!r}")
+    plotter.background_color = (0.05, 0.05, 0.08)
+    add_room(plotter, half_size=30.0, resolution=4)
+    far = [((14, 6, 2), "orange"), ((-12, -9, 4), "white"), ((3, 15, -5), "purple")]
+    for center, color in far:
+        plotter.add_mesh(
+            pv.Cube(center=center, x_length=5, y_length=5, z_length=5), color=color, lighting=False
+        )
+    sphere = pv.Sphere(radius=1.0, theta_resolution=96, phi_resolution=96)
+    if name == "far":
+        reflectors = [plotter.add_mesh(sphere, dynamic_reflection=options)]
+    elif name == "near":
+        plotter.add_mesh(
+            pv.Cube(center=(1.9, 0.4, 0.0), x_length=0.8, y_length=0.8, z_length=0.8),
+            color="white",
+            lighting=False,
+        )
+        plotter.add_mesh(
+            pv.Sphere(radius=0.5, center=(-0.6, 1.8, 0.5)), color="orange", lighting=False
+        )
+        plotter.add_mesh(
+            pv.Plane(center=(0, 0, -1.05), i_size=6, j_size=6), color="gray", lighting=False
+        )
+        reflectors = [plotter.add_mesh(sphere, dynamic_reflection=options)]
+    elif name == "concave":
+        bowl = pv.Sphere(
+            radius=1.5, start_phi=70, end_phi=180, theta_resolution=96, phi_resolution=96
+        )
+        reflectors = [plotter.add_mesh(bowl.rotate_x(80), dynamic_reflection=options)]
+    else:
+        reflectors = [
+            plotter.add_mesh(sphere.translate((-1.3, 0, 0)), dynamic_reflection=options),
+            plotter.add_mesh(sphere.translate((1.3, 0, 0)), dynamic_reflection=options),
+        ]
+    plotter.camera_position = [(0.6, -4.2, 1.6), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
+    if name == "two":
+        plotter.camera_position = [(0.3, -5.5, 1.8), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
+    return reflectors

@@ -59,7 +59,7 @@ def cube_map_texture(faces) -> vtk.vtkTexture:
     texture.CubeMapOn()
     texture.MipmapOn()
     texture.InterpolateOn()
-    texture.UseSRGBColorSpaceOn()
+    texture.UseSRGBColorSpaceOff()
     for i, face in enumerate(faces):
         n = face.shape[0]
         image = vtk.vtkImageData()
@@ -84,7 +84,10 @@ class StaticEnvironment:
             renderer.GetUseImageBasedLighting(),
             renderer.GetEnvironmentTexture(),
             renderer.GetUseSphericalHarmonics(),
+            prop.GetColor(),
         )
+        # A mirror: metallic, smooth, and a white base colour (F0 = 1).
+        prop.SetColor(1.0, 1.0, 1.0)
         prop.SetInterpolationToPBR()
         prop.SetMetallic(1.0)
         prop.SetRoughness(0.0)
@@ -108,13 +111,18 @@ class StaticEnvironment:
         # for a cube map VTK would warn and fall back to an irradiance map.
         self.renderer.UseSphericalHarmonicsOff()
         self.renderer.UseImageBasedLightingOn()
+        # isSRGB=True makes the prefilter decode the 8-bit faces once, and
+        # VTK's PBR output re-encodes: colours come back as captured (0.5 in,
+        # 0.502 out).  Marking the texture itself sRGB as well decodes twice
+        # (out = in ** 2.2); neither decodes, out = in ** (1 / 2.2).
         self.renderer.SetEnvironmentTexture(self.texture, True)
 
     def release(self) -> None:
         """Restore the property and the renderer's environment."""
-        interpolation, metallic, roughness, ibl, environment, harmonics = self._saved
+        interpolation, metallic, roughness, ibl, environment, harmonics, color = self._saved
         prop = self.actor.GetProperty()
         prop.SetInterpolation(interpolation)
+        prop.SetColor(color)
         prop.SetMetallic(metallic)
         prop.SetRoughness(roughness)
         self.renderer.SetUseImageBasedLighting(ibl)

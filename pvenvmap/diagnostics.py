@@ -1,0 +1,78 @@
+"""Where an environment map cannot be right, and the warnings that say so.
+
+Every check here is pure numpy (and trimesh for the self-visibility rays).
+The thresholds come from the failure-regime study (docs/accuracy.md).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import raycast
+
+NEAR_RATIO = 3.0
+"""An object whose bounds come within this many reflector radii of the
+centroid shows with a visible parallax error (measured: >5% wrong pixels
+below about 3 radii)."""
+
+
+class ReflectionAccuracyWarning(UserWarning):
+    """A reflection is drawn, but the scene is one where the method is known to err."""
+
+
+def bounds_distance(point, bounds) -> float:
+    """Distance from ``point`` to an axis-aligned box (0 inside; inf if empty)."""
+    c = np.asarray(point, dtype=float)
+    lo, hi = np.array(bounds[0::2], float), np.array(bounds[1::2], float)
+    if not np.all(np.isfinite(lo)) or np.any(lo > hi):
+        return np.inf
+    return float(np.linalg.norm(np.clip(c, lo, hi) - c))
+
+
+def self_visibility(
+    vertices, faces, normals, *, closed: bool, samples: int = 400, seed: int = 0
+) -> float:
+    """Fraction of mirror rays off the surface that hit the surface again.
+
+    A convex reflector scores 0; a concave one (a bowl, a torus's inner
+    side) sees itself, which an environment map captured with the reflector
+    hidden cannot show.
+
+    Parameters
+    ----------
+    vertices : (v, 3) float
+    faces : (f, 3) int
+    normals : (v, 3) float
+        Outward normals.
+    closed : bool
+        A closed surface is seen from outside only; an open shell (a bowl)
+        from both sides, so rays leave along both.
+    samples : int
+    seed : int
+
+    Returns
+    -------
+    float
+    """
+    vertices = np.asarray(vertices, float)
+    normals = np.asarray(normals, float)
+    if len(vertices) == 0:
+        return 0.0
+    rng = np.random.default_rng(seed)
+    pick = rng.choice(len(vertices), size=min(samples, len(vertices)), replace=False)
+    mesh = raycast.make_mesh(vertices, faces)
+    scale = float(np.linalg.norm(vertices.max(axis=0) - vertices.min(axis=0)))
+    hits = 0
+    n = normals[pick] / np.linalg.norm(normals[pick], axis=1, keepdims=True)
+    sides = (1.0,) if closed else (1.0, -1.0)
+    for sign in sides:
+        origins = vertices[pick] + sign * n * 1e-4 * scale
+        directions = sign * n
+        # cast along directions spread around the normal, as reflections are
+        tilt = rng.normal(size=directions.shape) * 0.5
+        directions = (
+            directions + tilt - np.sum(tilt * directions, axis=1, keepdims=True) * directions
+        )
+        directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+        hits += int(raycast.first_hits(mesh, origins, directions).hit.sum())
+    return hits / (len(sides) * len(pick))

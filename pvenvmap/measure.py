@@ -1,0 +1,179 @@
+"""Measure one configuration: frame time and error against the ray-traced truth.
+
+Shared by ``pvenvmap chart``, the failure-regime study and the tests.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from dataclasses import asdict, dataclass
+
+import numpy as np
+from scipy import ndimage
+
+from . import metrics, reference, spheremap, vtkutil
+
+
+@dataclass
+class Measurement:
+    """One point of the chart."""
+
+    scene: str
+    method: str
+    resolution: int
+    frame_ms: float
+    plain_ms: float
+    pixels: int
+    mean_error: float
+    psnr: float
+    wrong_fraction: float
+    mean_error_centroid: float
+    psnr_centroid: float
+    angular_p95: float = float("nan")
+    angular_p99: float = float("nan")
+
+    def as_dict(self) -> dict:
+        """Plain values (JSON/CSV ready)."""
+        return asdict(self)
+
+
+def new_plotter(window: int):
+    """An off-screen square plotter."""
+    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+    import pyvista as pv
+
+    import pvenvmap  # noqa: F401
+
+    return pv.Plotter(off_screen=True, window_size=(window, window))
+
+
+def timed_frames(plotter, frames: int) -> float:
+    """Median milliseconds of ``frames`` rendered and finished frames."""
+    window = plotter.render_window
+    samples = []
+    for _ in range(frames):
+        start = time.perf_counter()
+        plotter.render()
+        window.WaitForCompletion()
+        samples.append(time.perf_counter() - start)
+    return 1000.0 * float(np.median(samples))
+
+
+def reflector_pixels(truth: reference.Truth) -> np.ndarray:
+    """Reflector pixels away from the silhouette (antialiasing edges)."""
+    return ndimage.binary_erosion(truth.reflector, iterations=1)
+
+
+def error_against_truth(image, plotter, *, mode: str) -> tuple[dict, reference.Truth]:
+    """Metrics of a rendered image over the reflector pixels."""
+    composite, view = vtkutil.camera_matrices(plotter.renderer)
+    height, width = image.shape[:2]
+    scene = reference.scene_from_plotter(plotter)
+    truth = reference.render_truth(scene, composite, view, width, height, mode=mode)
+    mask = reflector_pixels(truth)
+    angles = spheremap.reflection_angle_degrees(truth.reflection_eye[mask])
+    return metrics.summarize(image[mask], truth.image[mask], angles), truth
+
+
+def measure(
+    add_scene, *, scene: str, method: str, resolution: int, window: int, frames: int = 3
+) -> Measurement:
+    """Frame time and error of one method at one face size on one scene.
+
+    Parameters
+    ----------
+    add_scene : callable
+        ``add_scene(plotter, options) -> list of reflector actors``.
+    scene, method : str
+    resolution : int
+        Face size.
+    window : int
+        Square window edge (>= ``resolution``).
+    frames : int
+        Timed frames (median), after one warm-up.
+    """
+    options = {"method": method, "resolution": resolution, "update": "always"}
+    plotter = new_plotter(window)
+    try:
+        add_scene(plotter, options)
+        plotter.screenshot()  # first frame: shaders, buffers
+        frame_ms = timed_frames(plotter, frames)
+        image = plotter.screenshot() / 255.0
+        surface, _ = error_against_truth(image, plotter, mode="surface")
+        centroid, _ = error_against_truth(image, plotter, mode="centroid")
+        for reflection in list(plotter.reflections):
+            plotter.reflections.remove(reflection.actor)
+        plain_ms = timed_frames(plotter, frames)
+    finally:
+        plotter.close()
+    return Measurement(
+        scene=scene,
+        method=method,
+        resolution=resolution,
+        frame_ms=frame_ms,
+        plain_ms=plain_ms,
+        pixels=surface["pixels"],
+        mean_error=surface["mean_error"],
+        psnr=surface["psnr"],
+        wrong_fraction=surface["wrong_fraction"],
+        mean_error_centroid=centroid["mean_error"],
+        psnr_centroid=centroid["psnr"],
+    )
+
+
+def angular_errors(*, method: str, resolution: int, window: int, camera=None) -> dict:
+    """Angular error of the looked-up direction, per band, in a direction-encoded sky.
+
+    Two renders of the same view (a coarse and a fine code,
+    :mod:`pvenvmap.encoding`) resolve the direction each reflector pixel
+    shows to about 0.06 degrees.
+
+    Returns
+    -------
+    dict
+        :func:`pvenvmap.metrics.summarize` output with the ``angular_*``
+        entries, plus ``quantization_p99``: the same statistic for the exact
+        truth rounded to 8 bits in both codes, the floor of the measurement.
+    """
+    import pyvista as pv
+
+    from .encoding import WAVE_PERIODS, add_direction_sky, decode_two_pass, triangle_wave
+
+    camera = camera or [(0.6, -4.2, 1.6), (0, 0, 0), (0, 0, 1)]
+    images = {}
+    for code in ("coarse", "fine"):
+        plotter = new_plotter(window)
+        try:
+            add_direction_sky(plotter, code=code)
+            plotter.add_mesh(
+                pv.Sphere(radius=1.0, theta_resolution=128, phi_resolution=128),
+                dynamic_reflection={"method": method, "resolution": resolution},
+            )
+            plotter.camera_position = camera
+            images[code] = plotter.screenshot() / 255.0
+            composite, view = vtkutil.camera_matrices(plotter.renderer)
+            truth = reference.render_truth(
+                reference.scene_from_plotter(plotter),
+                composite,
+                view,
+                window,
+                window,
+                mode="centroid",
+            )
+        finally:
+            plotter.close()
+    mask = reflector_pixels(truth)
+    expected = truth.reflection_eye[mask] @ view[:3, :3]
+    looked_up = decode_two_pass(images["coarse"][mask], images["fine"][mask])
+    angular = metrics.angular_error_degrees(looked_up, expected)
+    angles = spheremap.reflection_angle_degrees(truth.reflection_eye[mask])
+    exact = 0.5 + 0.5 * expected
+    out = metrics.summarize(images["coarse"][mask], exact, angles, angular=angular)
+    floor = decode_two_pass(
+        np.round(exact * 255) / 255, np.round(triangle_wave(WAVE_PERIODS * exact) * 255) / 255
+    )
+    out["quantization_p99"] = float(
+        np.percentile(metrics.angular_error_degrees(floor, expected), 99)
+    )
+    return out
