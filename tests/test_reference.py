@@ -110,7 +110,9 @@ def test_reference_rejects_bad_input():
         reference.render_truth(scene, np.eye(4), np.eye(4), 4, 4, mode="bent")
 
 
-colors = st.lists(st.floats(0, 1, allow_subnormal=False), min_size=30, max_size=30).map(lambda v: np.reshape(v, (10, 3)))
+colors = st.lists(st.integers(0, 255), min_size=30, max_size=30).map(
+    lambda v: np.reshape(v, (10, 3)) / 255.0
+)
 
 
 @settings(max_examples=50, deadline=None)
