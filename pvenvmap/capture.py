@@ -9,8 +9,8 @@ all on the GPU.
 from __future__ import annotations
 
 import numpy as np
-import vtk
 
+from . import _vtk as vtk
 from . import cube
 from .gl import RenderTarget, blit, saved_framebuffers
 

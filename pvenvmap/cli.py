@@ -80,7 +80,16 @@ def main(argv=None) -> int:
     )
     chart.add_argument("--quick", action="store_true", help="a CI-sized run")
     chart.add_argument("--output-dir", default="chart", help="where to write chart.png/.csv/.json")
+    bench = sub.add_parser("bench", help="frame-cost ratios (table, JSON, PNG)")
+    bench.add_argument("--quick", action="store_true", help="a CI-sized run")
+    bench.add_argument("--output-dir", default="bench")
+    bench.add_argument("--window", default="640x480", help="WIDTHxHEIGHT of the main window")
     args = parser.parse_args(argv)
+    if args.command == "bench":
+        from pvenvmap.bench import main as bench_main
+
+        width, height = (int(v) for v in args.window.lower().split("x"))
+        return bench_main(quick=args.quick, output_dir=args.output_dir, window=(width, height))
     if args.command == "chart":
         from pvenvmap.chart import main as chart_main
 

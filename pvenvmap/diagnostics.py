@@ -6,9 +6,10 @@ The thresholds come from the failure-regime study (docs/accuracy.md).
 
 from __future__ import annotations
 
-import numpy as np
+import contextlib
+import warnings
 
-from . import raycast
+import numpy as np
 
 NEAR_RATIO = 3.0
 """An object whose bounds come within this many reflector radii of the
@@ -54,6 +55,8 @@ def self_visibility(
     -------
     float
     """
+    from . import raycast  # trimesh: imported on first use, not with pvenvmap
+
     vertices = np.asarray(vertices, float)
     normals = np.asarray(normals, float)
     if len(vertices) == 0:
@@ -76,3 +79,12 @@ def self_visibility(
         directions /= np.linalg.norm(directions, axis=1, keepdims=True)
         hits += int(raycast.first_hits(mesh, origins, directions).hit.sum())
     return hits / (len(sides) * len(pick))
+
+
+@contextlib.contextmanager
+def quiet_accuracy_warnings():
+    """Silence :class:`ReflectionAccuracyWarning` (the benchmarks measure the
+    failing regimes on purpose)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ReflectionAccuracyWarning)
+        yield

@@ -12,7 +12,8 @@ from __future__ import annotations
 import contextlib
 
 import numpy as np
-import vtk
+
+from . import _vtk as vtk
 
 GL_READ_FRAMEBUFFER = 0x8CA8
 GL_DRAW_FRAMEBUFFER = 0x8CA9

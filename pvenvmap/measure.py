@@ -13,6 +13,7 @@ import numpy as np
 from scipy import ndimage
 
 from . import metrics, reference, spheremap, vtkutil
+from .diagnostics import quiet_accuracy_warnings
 
 
 @dataclass
@@ -76,6 +77,7 @@ def error_against_truth(image, plotter, *, mode: str) -> tuple[dict, reference.T
     return metrics.summarize(image[mask], truth.image[mask], angles), truth
 
 
+@quiet_accuracy_warnings()
 def measure(
     add_scene, *, scene: str, method: str, resolution: int, window: int, frames: int = 3
 ) -> Measurement:
@@ -122,6 +124,7 @@ def measure(
     )
 
 
+@quiet_accuracy_warnings()
 def angular_errors(*, method: str, resolution: int, window: int, camera=None) -> dict:
     """Angular error of the looked-up direction, per band, in a direction-encoded sky.
 

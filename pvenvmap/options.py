@@ -45,6 +45,10 @@ class ReflectionOptions:
     seam_fix : bool, default: True
         Widen each face's field of view by one texel per side and compensate
         the texture coordinates (the seed's fix for seams between faces).
+    decimate : bool, default: True
+        In the capture, draw environment actors that carry far more
+        triangles than a face can show as cached decimated proxies, and skip
+        actors under a pixel (:mod:`pvenvmap.proxies`).
     subdivisions : int, default: 32
         Quads along each cube-face edge of the disc mesh.  The disc's linear
         interpolation errs by at most about 0.2 degrees below 150 degrees
@@ -57,6 +61,7 @@ class ReflectionOptions:
     faces_per_frame: int = 6
     reflectivity: float = 1.0
     seam_fix: bool = True
+    decimate: bool = True
     subdivisions: int = 32
 
     def __post_init__(self) -> None:
@@ -78,11 +83,12 @@ class ReflectionOptions:
                 "dynamic_reflection option 'reflectivity' must be in [0, 1], "
                 f"got {self.reflectivity!r}"
             )
-        if not isinstance(self.seam_fix, bool):
-            raise TypeError(
-                "dynamic_reflection option 'seam_fix' must be a bool, "
-                f"got {type(self.seam_fix).__name__}"
-            )
+        for name in ("seam_fix", "decimate"):
+            if not isinstance(getattr(self, name), bool):
+                raise TypeError(
+                    f"dynamic_reflection option {name!r} must be a bool, "
+                    f"got {type(getattr(self, name)).__name__}"
+                )
 
     @property
     def view_dependent(self) -> bool:

@@ -60,7 +60,9 @@ class Reflections:
         self._items: dict[int, DynamicReflection] = {}
         self._observers: dict[int, tuple[Any, int]] = {}
 
-    def add(self, actor, options: Any = True, *, renderer=None) -> DynamicReflection:
+    def add(
+        self, actor, options: Any = True, *, renderer=None, implementation=DynamicReflection
+    ) -> DynamicReflection:
         """Give ``actor`` a dynamic reflection.
 
         Parameters
@@ -70,6 +72,9 @@ class Reflections:
         options : bool | dict | ReflectionOptions, default: True
         renderer : pyvista.Renderer, optional
             Defaults to the plotter's active renderer.
+        implementation : type, default: DynamicReflection
+            The class that does the work; the benchmark passes its
+            CPU-readback baseline here.
 
         Returns
         -------
@@ -82,7 +87,7 @@ class Reflections:
         if not renderer.HasViewProp(actor):
             raise ValueError("the actor must be added to the renderer before it can reflect")
         self.remove(actor)
-        reflection = DynamicReflection(renderer, actor, parsed)
+        reflection = implementation(renderer, actor, parsed)
         self._items[id(actor)] = reflection
         key = id(renderer)
         if key not in self._observers:

@@ -20,6 +20,7 @@ from . import cube, diagnostics, shaders
 from .capture import CubeCapture, clipping_range, scene_props, world_lights
 from .gl import RenderTarget, blit, saved_framebuffers
 from .options import ReflectionOptions
+from .proxies import ProxyCache
 from .remap import DiscRemap
 from .static_pbr import StaticEnvironment, gl_cube_frames
 
@@ -86,6 +87,7 @@ class DynamicReflection:
             self.map_target = RenderTarget(self.window, depth=False)
         self.static = StaticEnvironment(renderer, actor) if options.method == "pbr_static" else None
         self.captures = 0
+        self.proxies = ProxyCache()
         self._key = None
         self._pending_faces: list[int] = []
         self._requested = True
@@ -94,6 +96,7 @@ class DynamicReflection:
         self._warned_size = False
         self._warned: set[str] = set()
         self._radius_key = None
+        self._checked_key = None
         self._radius_value = 0.0
         self._shape_checked_mtime = -1
         if self.static is None:
@@ -189,7 +192,9 @@ class DynamicReflection:
         face_size = self.face_size()
         key = self._scene_key(props, eye_to_world, face_size)
         if not self._pending_faces and self._wants_capture(key):
-            self.check_scene(props)
+            if key != self._checked_key:  # "always" recaptures; the checks need not repeat
+                self._checked_key = key
+                self.check_scene(props)
             shape_mtime = self.actor.GetMapper().GetInput().GetMTime()
             if shape_mtime != self._shape_checked_mtime:
                 self._shape_checked_mtime = shape_mtime
@@ -219,8 +224,9 @@ class DynamicReflection:
             faces = list(range(6))  # a new atlas size invalidates every face
             self._pending_faces = []
         centroid = self.centroid()
+        drawn = self.proxies.select(props, centroid, face_size) if self.options.decimate else props
         self.capture.capture(
-            props=props,
+            props=drawn,
             lights=world_lights(self.renderer),
             background=self.renderer.GetBackground(),
             centroid=centroid,
@@ -264,6 +270,7 @@ class DynamicReflection:
             shaders.uninstall(self.actor, self.options.method)
             self.actor.GetProperty().RemoveTexture(shaders.TEXTURE_NAME)
         self.capture.release()
+        self.proxies.clear()
         if self.remap is not None:
             self.remap.release()
         elif self.static is None:
@@ -331,7 +338,7 @@ def _world_points(actor) -> np.ndarray:
 
 def _surface_distance(prop, point) -> float:
     """Distance from a world point to an actor's surface (vtkCellLocator)."""
-    import vtk
+    from . import _vtk as vtk
 
     data = prop.GetMapper().GetInput() if prop.IsA("vtkActor") and prop.GetMapper() else None
     if data is None or data.GetNumberOfCells() == 0:

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
-import vtk
 from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 
+from . import _vtk as vtk
 from . import spheremap
 from .gl import RenderTarget, saved_framebuffers
 

@@ -10,9 +10,9 @@ plus ``pbr=True, metallic=1, roughness=0`` give, captured from the scene.
 from __future__ import annotations
 
 import numpy as np
-import vtk
 from vtkmodules.util.numpy_support import numpy_to_vtk
 
+from . import _vtk as vtk
 from . import cube
 
 # OpenGL cube-map faces in VTK's input order (+x, -x, +y, -y, +z, -z), with

@@ -1,0 +1,48 @@
+"""The VTK classes pvenvmap uses, imported from their own modules.
+
+``import vtk`` loads every VTK module (about half a second); this keeps
+``import pvenvmap`` to what it needs.
+"""
+
+from vtkmodules.vtkCommonCore import VTK_UNSIGNED_CHAR, reference, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkCellLocator, vtkImageData, vtkPolyData
+from vtkmodules.vtkFiltersCore import vtkQuadricClustering
+from vtkmodules.vtkRenderingCore import (
+    VTK_SCALAR_MODE_USE_CELL_DATA,
+    VTK_SCALAR_MODE_USE_CELL_FIELD_DATA,
+    vtkActor,
+    vtkLight,
+    vtkPolyDataMapper,
+    vtkProp3D,
+    vtkRenderer,
+    vtkTexture,
+)
+from vtkmodules.vtkRenderingOpenGL2 import (
+    vtkOpenGLFramebufferObject,
+    vtkOpenGLTexture,
+    vtkTextureObject,
+)
+
+mutable = reference
+
+__all__ = [
+    "VTK_SCALAR_MODE_USE_CELL_DATA",
+    "VTK_SCALAR_MODE_USE_CELL_FIELD_DATA",
+    "VTK_UNSIGNED_CHAR",
+    "mutable",
+    "vtkActor",
+    "vtkCellArray",
+    "vtkCellLocator",
+    "vtkImageData",
+    "vtkLight",
+    "vtkOpenGLFramebufferObject",
+    "vtkOpenGLTexture",
+    "vtkPoints",
+    "vtkPolyData",
+    "vtkPolyDataMapper",
+    "vtkProp3D",
+    "vtkQuadricClustering",
+    "vtkRenderer",
+    "vtkTexture",
+    "vtkTextureObject",
+]

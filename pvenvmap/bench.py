@@ -1,0 +1,297 @@
+"""``pvenvmap bench``: what a live reflection costs, as ratios measured in one run.
+
+Every variant renders the same scene in its own plotter; the timed frames
+are interleaved (plain, live update, idle, six bare faces, CPU readback, ...)
+so that drift in the machine's speed hits all of them alike.  Reported:
+
+- ``update_over_six_faces``: (live update frame - plain frame) / six bare
+  face renders of the same size.  1.0 is the floor: a live reflection cannot
+  cost less than its faces.
+- ``idle_over_plain``: a frame where nothing changed, over a plain frame.
+- ``readback_over_gpu``: added cost of the CPU-readback pipeline over the
+  GPU pipeline's.
+- ``reflectors_2_over_1``, ``reflectors_4_over_1``: added cost of N live
+  reflectors over one.
+- ``heavy_over_light``: six-face capture of a 5M- over a 50k-triangle
+  environment at 128 px (with proxies), and ``proxy_psnr_loss_db``.
+- ``import_seconds``, ``first_frame_ratio``: cold start.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from . import metrics
+from .diagnostics import quiet_accuracy_warnings
+from .measure import new_plotter
+
+
+def environment(pl, *, triangles: int = 250_000, seed: int = 0) -> None:
+    """Lit, coloured objects around the origin with about ``triangles`` triangles."""
+    import pyvista as pv
+
+    rng = np.random.default_rng(seed)
+    pl.add_mesh(pv.Plane(center=(0, 0, -1.5), i_size=30, j_size=30), color="#d0d0c8")
+    count = 8
+    res = max(int(math.sqrt(triangles / count / 2)), 8)
+    for i in range(count):
+        angle = 2 * math.pi * i / count
+        center = (5 * math.cos(angle), 5 * math.sin(angle), rng.uniform(-0.5, 1.0))
+        pl.add_mesh(
+            pv.Sphere(radius=1.0, center=center, theta_resolution=res, phi_resolution=res),
+            color=rng.uniform(0.2, 1.0, 3),
+        )
+    pl.camera_position = [(7.0, -6.0, 3.5), (0, 0, 0), (0, 0, 1)]
+
+
+def _reflector(pl, options, *, center=(0.0, 0.0, 0.0), implementation=None):
+    import pyvista as pv
+
+    mesh = pv.Sphere(radius=1.2, center=center, theta_resolution=64, phi_resolution=64)
+    if options is None:
+        return pl.add_mesh(mesh, smooth_shading=True)
+    if implementation is None:
+        return pl.add_mesh(mesh, dynamic_reflection=options)
+    actor = pl.add_mesh(mesh, smooth_shading=True)
+    pl.reflections.add(actor, options, implementation=implementation)
+    return actor
+
+
+def _frame(pl) -> float:
+    start = time.perf_counter()
+    pl.render()
+    pl.render_window.WaitForCompletion()
+    return time.perf_counter() - start
+
+
+def _six_bare_faces(pl) -> float:
+    """Six face renders into the face framebuffer: no blits, no remap, no checks."""
+    from .gl import saved_framebuffers
+
+    reflection = next(iter(pl.reflections))
+    window = pl.render_window
+    window.MakeCurrent()
+    start = time.perf_counter()
+    with saved_framebuffers(window):
+        reflection.capture.face.bind_for_drawing()
+        for ren in reflection.capture.renderers:
+            ren.Render()
+    window.WaitForCompletion()
+    return time.perf_counter() - start
+
+
+@quiet_accuracy_warnings()
+def frame_ratios(
+    *, window=(640, 480), face: int = 256, triangles: int = 250_000, repeats: int = 15
+) -> dict:
+    """The frame-cost ratios, interleaved."""
+    from .readback import ReadbackReflection
+
+    live = {"update": "always", "resolution": face}
+    variants = {
+        "plain": (None, None, 1),
+        "live": (live, None, 1),
+        "idle": ({"update": "auto", "resolution": face}, None, 1),
+        "readback": (live, ReadbackReflection, 1),
+        "live_x2": (live, None, 2),
+        "live_x4": (live, None, 4),
+    }
+    plotters = {}
+    for name, (options, implementation, count) in variants.items():
+        pl = new_plotter(1)
+        pl.window_size = list(window)
+        environment(pl, triangles=triangles)
+        for k in range(count):
+            offset = (0.0, 0.0, 0.0) if count == 1 else (2.6 * (k - (count - 1) / 2), 0.0, 0.0)
+            _reflector(pl, options, center=offset, implementation=implementation)
+        pl.screenshot()
+        plotters[name] = pl
+    samples = {name: [] for name in [*variants, "six_faces"]}
+    try:
+        for _ in range(repeats):
+            for name, pl in plotters.items():
+                samples[name].append(_frame(pl))
+            samples["six_faces"].append(_six_bare_faces(plotters["live"]))
+    finally:
+        for pl in plotters.values():
+            pl.close()
+    ms = {name: 1000 * float(np.median(v)) for name, v in samples.items()}
+    added = ms["live"] - ms["plain"]
+    return {
+        "window": list(window),
+        "face": face,
+        "triangles": triangles,
+        "ms": ms,
+        "update_over_six_faces": added / ms["six_faces"],
+        "idle_over_plain": ms["idle"] / ms["plain"],
+        "readback_over_gpu": (ms["readback"] - ms["plain"]) / added,
+        "reflectors_2_over_1": (ms["live_x2"] - ms["plain"]) / added,
+        "reflectors_4_over_1": (ms["live_x4"] - ms["plain"]) / added,
+    }
+
+
+@quiet_accuracy_warnings()
+def proxy_ratios(
+    *, face: int = 128, heavy: int = 5_000_000, light: int = 50_000, repeats: int = 7
+) -> dict:
+    """Six-face capture cost of a heavy over a light environment, and the proxies' PSNR cost."""
+    import pyvista as pv
+
+    def build(triangles, decimate):
+        pl = new_plotter(256)
+        res = max(int(math.sqrt(triangles / 2)), 8)
+        pl.add_mesh(pv.Plane(center=(0, 0, -1.5), i_size=30, j_size=30), color="#d0d0c8")
+        pl.add_mesh(
+            pv.Sphere(radius=2.0, center=(5, 0, 0.5), theta_resolution=res, phi_resolution=res),
+            color="tomato",
+        )
+        pl.add_mesh(
+            pv.Sphere(radius=1.0),
+            dynamic_reflection={"resolution": face, "decimate": decimate, "update": "always"},
+        )
+        pl.camera_position = [(0, -6, 2), (0, 0, 0), (0, 0, 1)]
+        pl.screenshot()
+        return pl
+
+    heavy_pl, light_pl, full_pl = build(heavy, True), build(light, True), build(heavy, False)
+    try:
+        times = {"heavy": [], "light": [], "heavy_full": []}
+        for _ in range(repeats):
+            times["heavy"].append(_six_bare_faces(heavy_pl))
+            times["light"].append(_six_bare_faces(light_pl))
+            times["heavy_full"].append(_six_bare_faces(full_pl))
+        atlas_proxy = next(iter(heavy_pl.reflections)).capture.atlas.read_rgb() / 255.0
+        atlas_full = next(iter(full_pl.reflections)).capture.atlas.read_rgb() / 255.0
+        atlas_light = next(iter(light_pl.reflections)).capture.atlas.read_rgb() / 255.0
+    finally:
+        for pl in (heavy_pl, light_pl, full_pl):
+            pl.close()
+    ms = {k: 1000 * float(np.median(v)) for k, v in times.items()}
+    psnr_proxy = metrics.psnr(atlas_proxy.reshape(-1, 3), atlas_full.reshape(-1, 3))
+    return {
+        "ms": ms,
+        "heavy_over_light": ms["heavy"] / ms["light"],
+        "heavy_full_over_light": ms["heavy_full"] / ms["light"],
+        # PSNR of the proxied capture against full detail; the light scene's
+        # PSNR against full detail is the scale: a different mesh entirely.
+        "proxy_psnr_db": psnr_proxy,
+        "light_psnr_db": metrics.psnr(atlas_light.reshape(-1, 3), atlas_full.reshape(-1, 3)),
+    }
+
+
+def cold_start(*, repeats: int = 5) -> dict:
+    """Import time added by pvenvmap, and first reflective over first plain frame."""
+    env = {**os.environ, "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow"}
+
+    def run(code):
+        out = subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True
+        )
+        return float(out.stdout.strip().splitlines()[-1])
+
+    # The baseline imports pyvista.plotting too: pvenvmap must (to register
+    # its component and extend add_mesh), and every plotting script does.
+    imp = (
+        "import time; t = time.perf_counter(); import pyvista, pyvista.plotting{};"
+        "print(time.perf_counter() - t)"
+    )
+    first = (
+        "import time, pyvista as pv, pvenvmap;"
+        "pl = pv.Plotter(off_screen=True, window_size=(640, 480));"
+        "pl.add_mesh(pv.Cube(center=(3, 0, 0)), color='red');"
+        "pl.add_mesh(pv.Sphere(){}); t = time.perf_counter(); pl.screenshot();"
+        "print(time.perf_counter() - t)"
+    )
+    samples = {"pyvista": [], "pvenvmap": [], "plain": [], "reflective": []}
+    for _ in range(repeats):
+        samples["pyvista"].append(run(imp.format("")))
+        samples["pvenvmap"].append(run(imp.format(", pvenvmap")))
+        samples["plain"].append(run(first.format("")))
+        samples["reflective"].append(run(first.format(", dynamic_reflection=True")))
+    med = {k: float(np.median(v)) for k, v in samples.items()}
+    return {
+        "seconds": med,
+        "import_seconds": med["pvenvmap"] - med["pyvista"],
+        "first_frame_ratio": med["reflective"] / med["plain"],
+    }
+
+
+TARGETS = {
+    "update_over_six_faces": 1.1,
+    "idle_over_plain": 1.05,
+    "heavy_over_light": 2.0,
+    "import_seconds": 0.2,
+    "first_frame_ratio": 1.5,
+}
+
+
+def plot(results: dict, path) -> None:
+    """Bar chart of each ratio against its target."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = [n for n in TARGETS if n in results]
+    values = [results[n] for n in names]
+    fig, ax = plt.subplots(figsize=(7, 3.2))
+    ax.bar(
+        names,
+        values,
+        color=[
+            "tab:green" if v <= TARGETS[n] else "tab:red"
+            for n, v in zip(names, values, strict=True)
+        ],
+    )
+    ax.scatter(names, [TARGETS[n] for n in names], marker="_", s=900, color="k", label="target")
+    ax.set_ylabel("ratio (seconds for import)")
+    ax.tick_params(axis="x", labelrotation=20, labelsize=7)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
+    """Run everything, print a table, write bench.json and bench.png."""
+    if quick:
+        frames = frame_ratios(window=(320, 240), face=64, triangles=20_000, repeats=4)
+        proxies = proxy_ratios(face=64, heavy=400_000, light=20_000, repeats=3)
+        cold = cold_start(repeats=1)
+    else:
+        frames = frame_ratios(window=window)
+        proxies = proxy_ratios()
+        cold = cold_start()
+    results = {**frames, **{k: v for k, v in proxies.items() if k != "ms"}, **cold}
+    results["proxy_ms"] = proxies["ms"]
+    out = Path(output_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    with open(out / "bench.json", "w") as f:
+        json.dump(results, f, indent=1)
+    plot(results, out / "bench.png")
+    print(f"{'measure':<24}{'value':>10}{'target':>10}")
+    for name in (
+        "update_over_six_faces",
+        "idle_over_plain",
+        "readback_over_gpu",
+        "reflectors_2_over_1",
+        "reflectors_4_over_1",
+        "heavy_over_light",
+        "heavy_full_over_light",
+        "proxy_psnr_db",
+        "import_seconds",
+        "first_frame_ratio",
+    ):
+        target = TARGETS.get(name)
+        print(f"{name:<24}{results[name]:>10.3f}{'' if target is None else f'<= {target}':>10}")
+    print("frame ms:", {k: round(v, 2) for k, v in frames["ms"].items()})
+    print(f"wrote {out / 'bench.json'} and {out / 'bench.png'}")
+    return 0
