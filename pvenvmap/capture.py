@@ -152,6 +152,7 @@ class CubeCapture:
         scale: float,
         clip,
         faces=None,
+        before_face=None,
     ) -> None:
         """Render faces into the atlas.
 
@@ -173,6 +174,10 @@ class CubeCapture:
             Near and far planes.
         faces : iterable of int, optional
             Which faces to render (default all six).
+        before_face : callable, optional
+            Called with each face's eye-to-world rotation (columns right, up,
+            back) before it renders, so that other reflectors in view can
+            orient their own lookups to the face camera.
         """
         width, height = self._window.GetSize()
         if face_size > min(width, height):
@@ -197,6 +202,8 @@ class CubeCapture:
                 camera.SetViewUp(*frame.up)
                 camera.SetViewAngle(angle)
                 camera.SetClippingRange(*clip)
+                if before_face is not None:
+                    before_face(np.column_stack([frame.right, frame.up, -frame.forward]))
                 self.face.bind_for_drawing()
                 ren.Render()
                 column, row = i % cube.ATLAS_COLUMNS, i // cube.ATLAS_COLUMNS

@@ -67,7 +67,7 @@ def pareto_front(points) -> list[int]:
     return front
 
 
-def run(*, sizes=FULL_SIZES, scenes=CHART_SCENES, methods=METHODS, window=None, frames=3):
+def run(*, sizes=FULL_SIZES, scenes=CHART_SCENES, methods=METHODS, window=None, frames=5):
     """Measure every point.
 
     Returns
@@ -102,8 +102,18 @@ def angular_table(*, methods=METHODS, resolution=256, window=400) -> dict:
     }
 
 
+def _xy(p):
+    return max(p.added_ms, 0.1), p.mean_error_centroid
+
+
 def plot(points, path) -> None:
-    """Error against frame time, one panel per scene, Pareto front marked."""
+    """Error against update cost, one panel per scene, Pareto front marked.
+
+    x: milliseconds a live update adds to a frame (reflective minus plain,
+    interleaved).  y: mean colour error against what an ideal environment
+    map shows (the method's own error); the dotted line is the best error
+    against the true mirror, the floor no environment map gets under.
+    """
     import matplotlib
 
     matplotlib.use("Agg")
@@ -112,38 +122,26 @@ def plot(points, path) -> None:
     scenes = list(dict.fromkeys(p.scene for p in points))
     methods = list(dict.fromkeys(p.method for p in points))
     markers = dict(zip(methods, "osD^v<>", strict=False))
-    fig, axes = plt.subplots(1, len(scenes), figsize=(4.2 * len(scenes), 4.0), squeeze=False)
+    fig, axes = plt.subplots(1, len(scenes), figsize=(4.4 * len(scenes), 4.2), squeeze=False)
     for ax, scene in zip(axes[0], scenes, strict=True):
         mine = [p for p in points if p.scene == scene]
         for method in methods:
             pts = sorted((p for p in mine if p.method == method), key=lambda p: p.resolution)
-            ax.plot(
-                [p.frame_ms for p in pts],
-                [p.mean_error for p in pts],
-                marker=markers[method],
-                label=method,
-            )
-            for p in pts:
-                ax.annotate(str(p.resolution), (p.frame_ms, p.mean_error), fontsize=6)
-        front = pareto_front([(p.frame_ms, p.mean_error) for p in mine])
-        fp = sorted((mine[i] for i in front), key=lambda p: p.frame_ms)
-        ax.plot(
-            [p.frame_ms for p in fp], [p.mean_error for p in fp], "k--", lw=1, label="Pareto front"
-        )
-        ax.scatter(
-            [p.frame_ms for p in fp],
-            [p.mean_error for p in fp],
-            s=90,
-            facecolors="none",
-            edgecolors="k",
-        )
-        plain = sorted(p.plain_ms for p in mine)[len(mine) // 2]
-        ax.axvline(plain, color="gray", lw=0.8, ls=":", label="plain frame")
+            xs, ys = zip(*(_xy(p) for p in pts), strict=True)
+            ax.plot(xs, ys, marker=markers[method], label=method)
+            for p, x, y in zip(pts, xs, ys, strict=True):
+                ax.annotate(str(p.resolution), (x, y), fontsize=6)
+        front = sorted((mine[i] for i in pareto_front([_xy(p) for p in mine])), key=_xy)
+        fx, fy = zip(*(_xy(p) for p in front), strict=True)
+        ax.plot(fx, fy, "k--", lw=1, label="Pareto front")
+        ax.scatter(fx, fy, s=90, facecolors="none", edgecolors="k")
+        floor = min(p.mean_error for p in mine)
+        ax.axhline(floor, color="gray", lw=0.8, ls=":", label="best vs true mirror")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_title(scene)
-        ax.set_xlabel("frame time with a live update (ms)")
-        ax.set_ylabel("mean colour error vs ray-traced mirror")
+        ax.set_xlabel("ms a live update adds to a frame")
+        ax.set_ylabel("mean colour error vs ideal environment map")
         ax.grid(True, which="both", alpha=0.3)
     axes[0][0].legend(fontsize=7)
     fig.tight_layout()
@@ -155,7 +153,7 @@ def write(points, angular, output_dir) -> dict:
     """Write chart.png, chart.csv and chart.json; return the file paths."""
     output = Path(output_dir)
     output.mkdir(parents=True, exist_ok=True)
-    rows = [p.as_dict() for p in points]
+    rows = [{**p.as_dict(), "added_ms": p.added_ms} for p in points]
     with open(output / "chart.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0]))
         writer.writeheader()

@@ -18,7 +18,12 @@ from .diagnostics import quiet_accuracy_warnings
 
 @dataclass
 class Measurement:
-    """One point of the chart."""
+    """One point of the chart.
+
+    ``mean_error``/``psnr``/``wrong_fraction`` compare with the true mirror
+    (ray traced from the surface); the ``*_centroid`` ones with what an ideal
+    environment map shows (traced from the centroid): the method's own error.
+    """
 
     scene: str
     method: str
@@ -33,6 +38,11 @@ class Measurement:
     psnr_centroid: float
     angular_p95: float = float("nan")
     angular_p99: float = float("nan")
+
+    @property
+    def added_ms(self) -> float:
+        """Cost of the live update: reflective frame minus plain frame."""
+        return self.frame_ms - self.plain_ms
 
     def as_dict(self) -> dict:
         """Plain values (JSON/CSV ready)."""
@@ -79,42 +89,50 @@ def error_against_truth(image, plotter, *, mode: str) -> tuple[dict, reference.T
 
 @quiet_accuracy_warnings()
 def measure(
-    add_scene, *, scene: str, method: str, resolution: int, window: int, frames: int = 3
+    add_scene, *, scene: str, method: str, resolution: int, window: int, frames: int = 5
 ) -> Measurement:
     """Frame time and error of one method at one face size on one scene.
+
+    A plain plotter (the same scene, reflectors drawn as ordinary actors) is
+    rendered in alternation with the reflective one, so that ``frame_ms -
+    plain_ms`` is the cost of a live update measured under the same load.
 
     Parameters
     ----------
     add_scene : callable
-        ``add_scene(plotter, options) -> list of reflector actors``.
+        ``add_scene(plotter, options) -> list of reflector actors``; options
+        ``False`` must give the plain scene.
     scene, method : str
     resolution : int
         Face size.
     window : int
         Square window edge (>= ``resolution``).
     frames : int
-        Timed frames (median), after one warm-up.
+        Timed frames of each (median), after one warm-up.
     """
     options = {"method": method, "resolution": resolution, "update": "always"}
-    plotter = new_plotter(window)
+    live, plain = new_plotter(window), new_plotter(window)
     try:
-        add_scene(plotter, options)
-        plotter.screenshot()  # first frame: shaders, buffers
-        frame_ms = timed_frames(plotter, frames)
-        image = plotter.screenshot() / 255.0
-        surface, _ = error_against_truth(image, plotter, mode="surface")
-        centroid, _ = error_against_truth(image, plotter, mode="centroid")
-        for reflection in list(plotter.reflections):
-            plotter.reflections.remove(reflection.actor)
-        plain_ms = timed_frames(plotter, frames)
+        add_scene(live, options)
+        add_scene(plain, False)
+        live.screenshot()  # first frames: shaders, buffers
+        plain.screenshot()
+        live_samples, plain_samples = [], []
+        for _ in range(frames):
+            live_samples.append(timed_frames(live, 1))
+            plain_samples.append(timed_frames(plain, 1))
+        image = live.screenshot() / 255.0
+        surface, _ = error_against_truth(image, live, mode="surface")
+        centroid, _ = error_against_truth(image, live, mode="centroid")
     finally:
-        plotter.close()
+        live.close()
+        plain.close()
     return Measurement(
         scene=scene,
         method=method,
         resolution=resolution,
-        frame_ms=frame_ms,
-        plain_ms=plain_ms,
+        frame_ms=float(np.median(live_samples)),
+        plain_ms=float(np.median(plain_samples)),
         pixels=surface["pixels"],
         mean_error=surface["mean_error"],
         psnr=surface["psnr"],

@@ -123,9 +123,15 @@ class Reflections:
 
     def _on_render(self, renderer, _obj=None, _event=None) -> None:
         self._prune()
-        for reflection in list(self._items.values()):
-            if reflection.renderer is renderer:
-                reflection.on_render()
+        mine = [r for r in self._items.values() if r.renderer is renderer]
+        for reflection in mine:
+            reflection.on_render(mine)
+        if len(mine) > 1:
+            # A capture turned the others' lookups to its face cameras; turn
+            # them back to the main camera for the frame itself.
+            view = _view_rotation(renderer)
+            for reflection in mine:
+                reflection.face_view(view)
 
     def __getitem__(self, actor) -> DynamicReflection:
         self._prune()
@@ -150,6 +156,14 @@ class Reflections:
         self._drop_idle_observers()
 
     __plotter_deep_clean__ = __plotter_close__
+
+
+def _view_rotation(renderer):
+    from . import cube
+    from .vtkutil import matrix_to_numpy
+
+    view = matrix_to_numpy(renderer.GetActiveCamera().GetViewTransformMatrix())
+    return cube.eye_to_world_from_view_matrix(view)
 
 
 def _patched_signature(original) -> inspect.Signature:

@@ -97,6 +97,7 @@ class DynamicReflection:
         self._warned: set[str] = set()
         self._radius_key = None
         self._checked_key = None
+        self._others: list = []
         self._radius_value = 0.0
         self._shape_checked_mtime = -1
         if self.static is None:
@@ -182,8 +183,16 @@ class DynamicReflection:
             return self._requested
         return self._requested or key != self._key
 
-    def on_render(self) -> None:
-        """Bring the map up to date for the frame about to be drawn."""
+    def on_render(self, others=()) -> None:
+        """Bring the map up to date for the frame about to be drawn.
+
+        Parameters
+        ----------
+        others : iterable of DynamicReflection
+            The other reflections in the same renderer; they show in this
+            one's faces, and their lookups are turned to each face camera.
+        """
+        self._others = [o for o in others if o is not self]
         camera = self.renderer.GetActiveCamera()
         eye_to_world = cube.eye_to_world_from_view_matrix(
             _to_numpy(camera.GetViewTransformMatrix())
@@ -209,8 +218,21 @@ class DynamicReflection:
             self._render_faces(props, face_size, faces)
             if not self._pending_faces:
                 self._finish_capture(face_size)
+        self.face_view(eye_to_world)
+
+    def face_view(self, eye_to_world, *, parallel: bool | None = None) -> None:
+        """Orient this reflector's lookup to a camera (main or capture).
+
+        ``parallel`` defaults to the main camera's projection.
+        """
         if self.static is None:
-            self._set_uniforms(self._map_frame.T @ eye_to_world, scale=self.capture.scale)
+            self._set_uniforms(
+                self._map_frame.T @ eye_to_world, scale=self.capture.scale, parallel=parallel
+            )
+
+    def _before_face(self, eye_to_world) -> None:
+        for other in self._others:
+            other.face_view(eye_to_world, parallel=False)
 
     def _frames(self):
         if self.static is not None:
@@ -235,6 +257,7 @@ class DynamicReflection:
             scale=scale,
             clip=clipping_range(centroid, [p.GetBounds() for p in props], scale=scale),
             faces=faces,
+            before_face=self._before_face if self._others else None,
         )
 
     def _finish_capture(self, face_size: int) -> None:
@@ -253,11 +276,13 @@ class DynamicReflection:
         self._map_frame = self._pending_frame
         self.captures += 1
 
-    def _set_uniforms(self, eye_to_map, *, scale: float) -> None:
+    def _set_uniforms(self, eye_to_map, *, scale: float, parallel: bool | None = None) -> None:
+        if parallel is None:
+            parallel = bool(self.renderer.GetActiveCamera().GetParallelProjection())
         shaders.set_uniforms(
             self.actor,
             eye_to_map=eye_to_map,
-            parallel=bool(self.renderer.GetActiveCamera().GetParallelProjection()),
+            parallel=parallel,
             reflectivity=self.options.reflectivity,
             scale=scale,
         )

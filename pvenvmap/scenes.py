@@ -116,8 +116,9 @@ def add_chart_scene(plotter, name: str, options: dict) -> list:
         ``far``: a sphere in a large room with distant objects; ``near``:
         objects within two radii of the sphere; ``concave``: a bowl that
         sees itself; ``two``: two spheres that see each other.
-    options : dict
-        ``dynamic_reflection`` options for the reflectors.
+    options : dict or False
+        ``dynamic_reflection`` options for the reflectors; ``False`` draws
+        them as plain actors (the benchmark's baseline frame).
 
     Returns
     -------

@@ -146,3 +146,24 @@ def test_oversized_resolution_warns_and_clamps():
         pl.screenshot()
     assert pl.reflections[actor].capture.face_size == 80
     pl.close()
+
+
+def test_subclasses_and_subplots():
+    class MyPlotter(pv.Plotter):
+        pass
+
+    pl = MyPlotter(off_screen=True, shape=(1, 2), window_size=(240, 120))
+    pl.subplot(0, 1)
+    pl.add_mesh(pv.Cube(center=(3, 0, 0)), color="red", lighting=False)
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection={"resolution": 32})
+    pl.subplot(0, 0)
+    pl.add_mesh(pv.Cone())
+    image = pl.screenshot()
+    reflection = pl.reflections[actor]
+    assert reflection.renderer is pl.renderers[1]
+    assert reflection.captures == 1
+    # the left subplot's cone is not in the right subplot's reflection
+    props = reflection.capture.renderers[0].GetViewProps()
+    assert props.GetNumberOfItems() == 1
+    assert image.shape == (120, 240, 3)
+    pl.close()
