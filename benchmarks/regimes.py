@@ -16,57 +16,20 @@ os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 
 import numpy as np
-import pyvista as pv
 
 import pvenvmap
-from pvenvmap import measure, scenes
+from pvenvmap import measure
 from pvenvmap.diagnostics import ReflectionAccuracyWarning
-from tests.test_regimes import near_object_error
-from tests.test_render_room import CAMERAS, HALF, match_fraction, room_plotter
+from tests.test_regimes import (
+    concave_bowl_errors,
+    near_object_error,
+    non_uniform_fraction,
+    scaled_room_fraction,
+)
 from tests.test_seams import border_errors
 
 warnings.simplefilter("ignore", ReflectionAccuracyWarning)
 METHODS = pvenvmap.METHODS
-
-
-def scaled_room(method, scale):
-    pl = pv.Plotter(off_screen=True, window_size=(160, 160))
-    pl.background_color = (0.0, 0.0, 0.0)
-    for actor in scenes.add_room(pl, half_size=HALF):
-        actor.scale = (scale, scale, scale)
-    reflector = pl.add_mesh(
-        pv.Sphere(radius=1.0, theta_resolution=90, phi_resolution=90),
-        dynamic_reflection={"resolution": 128, "method": method},
-    )
-    reflector.scale = (scale, scale, scale)
-    eye, focus, up = CAMERAS[1]
-    pl.camera_position = [tuple(scale * np.array(eye)), focus, up]
-    pl.camera.clipping_range = (0.5 * scale, 40 * scale)
-    fraction, _ = match_fraction(pl, reflector, bounds=scenes.room_bounds(HALF) * scale)
-    pl.close()
-    return fraction
-
-
-def concave(method):
-    pl = measure.new_plotter(160)
-    scenes.add_room(pl, half_size=HALF)
-    bowl = pv.Sphere(radius=1.5, start_phi=70, end_phi=180, theta_resolution=90, phi_resolution=90)
-    pl.add_mesh(bowl.rotate_x(80), dynamic_reflection={"resolution": 128, "method": method})
-    pl.camera_position = [(0.6, -4.2, 1.6), (0, 0, 0), (0, 0, 1)]
-    image = pl.screenshot() / 255.0
-    surface, _ = measure.error_against_truth(image, pl, mode="surface")
-    centroid, _ = measure.error_against_truth(image, pl, mode="centroid")
-    pl.close()
-    return surface["wrong_fraction"], centroid["wrong_fraction"]
-
-
-def non_uniform(method):
-    pl, reflector = room_plotter(method=method)
-    reflector.scale = (1.6, 1.0, 0.6)
-    pl.camera_position = CAMERAS[1]
-    fraction, _ = match_fraction(pl, reflector)
-    pl.close()
-    return fraction
 
 
 def main():
@@ -85,14 +48,14 @@ def main():
                 )
         near = [near_object_error(r, m)[0] for r in (1.5, 3.0, 8.0)]
         rows[m]["near object at 1.5 / 3 / 8 radii: wrong px"] = " / ".join(f"{v:.1%}" for v in near)
-        surface, centroid = concave(m)
+        surface, centroid = concave_bowl_errors(m)
         rows[m]["concave bowl: wrong px vs true mirror (vs centroid truth)"] = (
             f"{surface:.1%} ({centroid:.1%})"
         )
         rows[m]["scale 1e-6 / 1e7: matching px"] = (
-            f"{scaled_room(m, 1e-6):.2%} / {scaled_room(m, 1e7):.2%}"
+            f"{scaled_room_fraction(1e-6, m):.2%} / {scaled_room_fraction(1e7, m):.2%}"
         )
-        rows[m]["non-uniform scale (1.6, 1, 0.6): matching px"] = f"{non_uniform(m):.2%}"
+        rows[m]["non-uniform scale (1.6, 1, 0.6): matching px"] = f"{non_uniform_fraction(m):.2%}"
     keys = list(dict.fromkeys(k for r in rows.values() for k in r))
     print("| regime | " + " | ".join(METHODS) + " |")
     print("| --- |" + " --- |" * len(METHODS))

@@ -29,7 +29,6 @@ from pathlib import Path
 
 import numpy as np
 
-from . import metrics
 from .diagnostics import quiet_accuracy_warnings
 from .measure import new_plotter
 
@@ -140,51 +139,78 @@ def frame_ratios(
 
 @quiet_accuracy_warnings()
 def proxy_ratios(
-    *, face: int = 128, heavy: int = 5_000_000, light: int = 50_000, repeats: int = 7
+    *, face: int = 128, heavy: int = 5_000_000, light: int = 50_000, repeats: int = 5
 ) -> dict:
-    """Six-face capture cost of a heavy over a light environment, and the proxies' PSNR cost."""
+    """Six-face capture of a heavy over a light environment, and what proxies cost in PSNR.
+
+    The environment is unlit so that the ray-traced truth applies; the PSNR
+    loss is the reflection's PSNR against the truth at full detail minus
+    the same with proxies.
+    """
     import pyvista as pv
+
+    from .measure import error_against_truth
 
     def build(triangles, decimate):
         pl = new_plotter(256)
         res = max(int(math.sqrt(triangles / 2)), 8)
-        pl.add_mesh(pv.Plane(center=(0, 0, -1.5), i_size=30, j_size=30), color="#d0d0c8")
         pl.add_mesh(
-            pv.Sphere(radius=2.0, center=(5, 0, 0.5), theta_resolution=res, phi_resolution=res),
-            color="tomato",
+            pv.Plane(center=(0, 0, -1.5), i_size=30, j_size=30), color="#d0d0c8", lighting=False
         )
+        ball = pv.Sphere(radius=2.0, center=(5, 0, 0.5), theta_resolution=res, phi_resolution=res)
+        ball.cell_data["band"] = (
+            np.arange(ball.n_cells) // (2 * res)
+        ) % 2  # stripes that show detail
         pl.add_mesh(
-            pv.Sphere(radius=1.0),
-            dynamic_reflection={"resolution": face, "decimate": decimate, "update": "always"},
+            ball, scalars="band", cmap=["tomato", "navy"], lighting=False, show_scalar_bar=False
         )
-        pl.camera_position = [(0, -6, 2), (0, 0, 0), (0, 0, 1)]
+        options = {"resolution": face, "decimate": decimate, "update": "always"}
+        pl.add_mesh(
+            pv.Sphere(radius=1.0, theta_resolution=96, phi_resolution=96),
+            dynamic_reflection=options,
+        )
+        pl.camera_position = [(1.5, -4, 1), (0, 0, 0), (0, 0, 1)]
         pl.screenshot()
         return pl
 
-    heavy_pl, light_pl, full_pl = build(heavy, True), build(light, True), build(heavy, False)
+    plotters = {
+        "heavy": build(heavy, True),
+        "light": build(light, True),
+        "heavy_full": build(heavy, False),
+    }
     try:
-        times = {"heavy": [], "light": [], "heavy_full": []}
+        times = {name: [] for name in plotters}
         for _ in range(repeats):
-            times["heavy"].append(_six_bare_faces(heavy_pl))
-            times["light"].append(_six_bare_faces(light_pl))
-            times["heavy_full"].append(_six_bare_faces(full_pl))
-        atlas_proxy = next(iter(heavy_pl.reflections)).capture.atlas.read_rgb() / 255.0
-        atlas_full = next(iter(full_pl.reflections)).capture.atlas.read_rgb() / 255.0
-        atlas_light = next(iter(light_pl.reflections)).capture.atlas.read_rgb() / 255.0
+            for name, pl in plotters.items():
+                times[name].append(_six_bare_faces(pl))
+        psnr = {}
+        for name in ("heavy", "heavy_full"):
+            pl = plotters[name]
+            pl.render()
+            summary, _ = error_against_truth(pl.screenshot() / 255.0, pl, mode="centroid")
+            psnr[name] = summary["psnr"]
+        proxy_triangles = sum(
+            p.GetMapper().GetInput().GetNumberOfCells()
+            for p in _props(next(iter(plotters["heavy"].reflections)).capture.renderers[0])
+        )
     finally:
-        for pl in (heavy_pl, light_pl, full_pl):
+        for pl in plotters.values():
             pl.close()
     ms = {k: 1000 * float(np.median(v)) for k, v in times.items()}
-    psnr_proxy = metrics.psnr(atlas_proxy.reshape(-1, 3), atlas_full.reshape(-1, 3))
     return {
         "ms": ms,
         "heavy_over_light": ms["heavy"] / ms["light"],
         "heavy_full_over_light": ms["heavy_full"] / ms["light"],
-        # PSNR of the proxied capture against full detail; the light scene's
-        # PSNR against full detail is the scale: a different mesh entirely.
-        "proxy_psnr_db": psnr_proxy,
-        "light_psnr_db": metrics.psnr(atlas_light.reshape(-1, 3), atlas_full.reshape(-1, 3)),
+        "psnr_full_db": psnr["heavy_full"],
+        "psnr_proxy_db": psnr["heavy"],
+        "proxy_psnr_loss_db": psnr["heavy_full"] - psnr["heavy"],
+        "proxy_triangles": proxy_triangles,
     }
+
+
+def _props(renderer) -> list:
+    props = renderer.GetViewProps()
+    return [props.GetItemAsObject(i) for i in range(props.GetNumberOfItems())]
 
 
 def cold_start(*, repeats: int = 5) -> dict:
@@ -228,6 +254,7 @@ TARGETS = {
     "update_over_six_faces": 1.1,
     "idle_over_plain": 1.05,
     "heavy_over_light": 2.0,
+    "proxy_psnr_loss_db": 1.0,
     "import_seconds": 0.2,
     "first_frame_ratio": 1.5,
 }
@@ -286,7 +313,7 @@ def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
         "reflectors_4_over_1",
         "heavy_over_light",
         "heavy_full_over_light",
-        "proxy_psnr_db",
+        "proxy_psnr_loss_db",
         "import_seconds",
         "first_frame_ratio",
     ):

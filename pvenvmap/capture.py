@@ -194,14 +194,8 @@ class CubeCapture:
         indices = range(len(frames)) if faces is None else faces
         with saved_framebuffers(self._window) as state:
             for i in indices:
-                frame, ren = frames[i], self.renderers[i]
-                ren.SetViewport(0.0, 0.0, face_size / width, face_size / height)
-                camera = ren.GetActiveCamera()
-                camera.SetPosition(*centroid)
-                camera.SetFocalPoint(*(centroid + frame.forward))
-                camera.SetViewUp(*frame.up)
-                camera.SetViewAngle(angle)
-                camera.SetClippingRange(*clip)
+                frame = frames[i]
+                ren = self.place_face_camera(i, frame, centroid, angle, clip)
                 if before_face is not None:
                     before_face(np.column_stack([frame.right, frame.up, -frame.forward]))
                 self.face.bind_for_drawing()
@@ -215,6 +209,19 @@ class CubeCapture:
                     (column * face_size, row * face_size, face_size, face_size),
                 )
                 self.faces_rendered += 1
+
+    def place_face_camera(self, index: int, frame, centroid, angle: float, clip):
+        """Aim face renderer ``index`` along ``frame``; return the renderer."""
+        width, height = self._window.GetSize()
+        ren = self.renderers[index]
+        ren.SetViewport(0.0, 0.0, self.face_size / width, self.face_size / height)
+        camera = ren.GetActiveCamera()
+        camera.SetPosition(*centroid)
+        camera.SetFocalPoint(*(np.asarray(centroid) + frame.forward))
+        camera.SetViewUp(*frame.up)
+        camera.SetViewAngle(angle)
+        camera.SetClippingRange(*clip)
+        return ren
 
     def release(self) -> None:
         """Drop props and free GL resources."""

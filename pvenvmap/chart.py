@@ -162,8 +162,7 @@ def write(points, angular, output_dir) -> dict:
     for scene in dict.fromkeys(p.scene for p in points):
         mine = [p for p in points if p.scene == scene]
         front[scene] = [
-            (mine[i].method, mine[i].resolution)
-            for i in pareto_front([(p.frame_ms, p.mean_error) for p in mine])
+            (mine[i].method, mine[i].resolution) for i in pareto_front([_xy(p) for p in mine])
         ]
 
     def clean(value):
@@ -181,9 +180,27 @@ def write(points, angular, output_dir) -> dict:
     return {name: str(output / name) for name in ("chart.png", "chart.csv", "chart.json")}
 
 
-def main(*, quick: bool, output_dir: str) -> int:
-    """Run the chart (``--quick``: two sizes, two scenes, a 200-px window)."""
-    if quick:
+def load(path) -> tuple[list, dict]:
+    """Points and angular table from a ``chart.json`` written before."""
+    data = json.loads(Path(path).read_text())
+    fields = set(measure.Measurement.__dataclass_fields__)
+    points = [
+        measure.Measurement(
+            **{k: (float("nan") if v is None else v) for k, v in p.items() if k in fields}
+        )
+        for p in data["points"]
+    ]
+    return points, data.get("angular", {})
+
+
+def main(*, quick: bool, output_dir: str, replot: str | None = None) -> int:
+    """Run the chart (``--quick``: two sizes, two scenes, a 200-px window).
+
+    ``replot``: redraw from a saved ``chart.json`` instead of measuring.
+    """
+    if replot:
+        points, angular = load(replot)
+    elif quick:
         points = run(sizes=QUICK_SIZES, scenes=("far", "near"), window=200, frames=2)
         angular = angular_table(resolution=128, window=200)
     else:

@@ -80,6 +80,7 @@ def main(argv=None) -> int:
     )
     chart.add_argument("--quick", action="store_true", help="a CI-sized run")
     chart.add_argument("--output-dir", default="chart", help="where to write chart.png/.csv/.json")
+    chart.add_argument("--replot", default=None, help="redraw from a saved chart.json")
     bench = sub.add_parser("bench", help="frame-cost ratios (table, JSON, PNG)")
     bench.add_argument("--quick", action="store_true", help="a CI-sized run")
     bench.add_argument("--output-dir", default="bench")
@@ -93,7 +94,7 @@ def main(argv=None) -> int:
     if args.command == "chart":
         from pvenvmap.chart import main as chart_main
 
-        return chart_main(quick=args.quick, output_dir=args.output_dir)
+        return chart_main(quick=args.quick, output_dir=args.output_dir, replot=args.replot)
     if args.command == "demo":
         render_demo(
             output=args.output,

@@ -31,7 +31,7 @@ def bounds_distance(point, bounds) -> float:
 
 
 def self_visibility(
-    vertices, faces, normals, *, closed: bool, samples: int = 400, seed: int = 0
+    vertices, faces, normals, *, closed: bool, samples: int = 400, seed: int = 0, cast=None
 ) -> float:
     """Fraction of mirror rays off the surface that hit the surface again.
 
@@ -50,20 +50,29 @@ def self_visibility(
         from both sides, so rays leave along both.
     samples : int
     seed : int
+    cast : callable, optional
+        ``cast(origins, directions) -> (n,) bool``: whether each ray hits the
+        surface.  Defaults to trimesh (:mod:`pvenvmap.raycast`); the renderer
+        passes VTK's cell locator, which needs no extra import.
 
     Returns
     -------
     float
     """
-    from . import raycast  # trimesh: imported on first use, not with pvenvmap
-
     vertices = np.asarray(vertices, float)
     normals = np.asarray(normals, float)
     if len(vertices) == 0:
         return 0.0
+    if cast is None:
+        from . import raycast  # trimesh: imported on first use, not with pvenvmap
+
+        mesh = raycast.make_mesh(vertices, faces)
+
+        def cast(o, d):
+            return raycast.first_hits(mesh, o, d).hit
+
     rng = np.random.default_rng(seed)
     pick = rng.choice(len(vertices), size=min(samples, len(vertices)), replace=False)
-    mesh = raycast.make_mesh(vertices, faces)
     scale = float(np.linalg.norm(vertices.max(axis=0) - vertices.min(axis=0)))
     hits = 0
     n = normals[pick] / np.linalg.norm(normals[pick], axis=1, keepdims=True)
@@ -77,7 +86,7 @@ def self_visibility(
             directions + tilt - np.sum(tilt * directions, axis=1, keepdims=True) * directions
         )
         directions /= np.linalg.norm(directions, axis=1, keepdims=True)
-        hits += int(raycast.first_hits(mesh, origins, directions).hit.sum())
+        hits += int(np.sum(cast(origins, directions)))
     return hits / (len(sides) * len(pick))
 
 

@@ -50,7 +50,6 @@ class ReadbackReflection(DynamicReflection):
         centroid = self.centroid()
         frames = self._frames()
         capture = self.capture
-        width, height = self.window.GetSize()
         capture._sync(props, world_lights(self.renderer), self.renderer.GetBackground())
         capture.face.ensure_size(face_size, face_size)
         capture.face_size, capture.scale = face_size, scale
@@ -58,15 +57,9 @@ class ReadbackReflection(DynamicReflection):
         if atlas is None or atlas.shape[0] != 2 * face_size:
             atlas = np.zeros((2 * face_size, 3 * face_size, 3), dtype=np.uint8)
         clip = clipping_range(centroid, [p.GetBounds() for p in props], scale=scale)
+        angle = cube.view_angle_degrees(scale)
         for i in faces:
-            frame, ren = frames[i], capture.renderers[i]
-            ren.SetViewport(0.0, 0.0, face_size / width, face_size / height)
-            camera = ren.GetActiveCamera()
-            camera.SetPosition(*centroid)
-            camera.SetFocalPoint(*(centroid + frame.forward))
-            camera.SetViewUp(*frame.up)
-            camera.SetViewAngle(cube.view_angle_degrees(scale))
-            camera.SetClippingRange(*clip)
+            ren = capture.place_face_camera(i, frames[i], centroid, angle, clip)
             with saved_framebuffers(self.window):
                 capture.face.bind_for_drawing()
                 ren.Render()
@@ -82,8 +75,7 @@ class ReadbackReflection(DynamicReflection):
     def _finish_capture(self, face_size: int) -> None:
         _texture_from_rgb(self.cpu_atlas, self._cpu_pixels)
         self.remap.set_mesh(self.options.subdivisions, self.capture.scale)
-        size = min(2 * face_size, min(self.window.GetSize()))
-        self.remap.render(size, self.renderer.GetBackground())
+        self.remap.render(self.map_size(face_size), self.renderer.GetBackground())
         _texture_from_rgb(self.cpu_map, self.remap.target.read_rgb()[::-1])
         self._map_frame = self._pending_frame
         self.captures += 1

@@ -142,6 +142,21 @@ class DynamicReflection:
                 self._warned_size = True
         return max(1, min(wanted, limit))
 
+    def map_size(self, face_size: int) -> int:
+        """Sphere-map edge: twice the face size, but no more texels than show.
+
+        A mirror sphere shows its sphere map at 1:1, so a map larger than the
+        reflector's on-screen diameter (as a power of two, at least 64) is
+        wasted fill.
+        """
+        diameter = screen_diameter(self.renderer, self.centroid(), self._radius())
+        shown = (
+            2 ** math.ceil(math.log2(max(diameter, 64.0)))
+            if math.isfinite(diameter)
+            else 2 * face_size
+        )
+        return int(min(2 * face_size, shown, min(self.window.GetSize())))
+
     def _scene_key(self, props, eye_to_world, face_size):
         scene = tuple((id(p), p.GetRedrawMTime(), p.GetVisibility()) for p in props)
         # World-space light parameters, not MTimes: VTK touches camera lights
@@ -271,8 +286,7 @@ class DynamicReflection:
                 blit(state, atlas, self.map_target, (0, 0, *atlas.size), (0, 0, *atlas.size))
         if self.remap is not None:
             self.remap.set_mesh(self.options.subdivisions, self.capture.scale)
-            size = min(2 * face_size, min(self.window.GetSize()))
-            self.remap.render(size, self.renderer.GetBackground())
+            self.remap.render(self.map_size(face_size), self.renderer.GetBackground())
         self._map_frame = self._pending_frame
         self.captures += 1
 
@@ -328,7 +342,7 @@ class DynamicReflection:
 
     def check_shape(self) -> None:
         """Warn if the reflector is concave (it would see itself)."""
-        from .vtkutil import world_surface
+        from .vtkutil import ray_caster, world_surface
 
         surface = world_surface(self.actor)
         seen = diagnostics.self_visibility(
@@ -336,6 +350,7 @@ class DynamicReflection:
             surface.regular_faces,
             surface.point_data["Normals"],
             closed=surface.n_open_edges == 0,
+            cast=ray_caster(surface),
         )
         if seen > 0.02:
             self._warn_once(

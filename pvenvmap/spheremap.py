@@ -20,9 +20,11 @@ Examples
 >>> from pvenvmap import spheremap
 >>> spheremap.direction_to_spheremap([[0.0, 0.0, 1.0]])
 array([[0.5, 0.5]])
+>>> spheremap.direction_to_spheremap([[1.0, 0.0, 0.0]])  # 90 degrees: radius sin(45)
+array([[0.85355339, 0.5       ]])
 >>> mesh = spheremap.disc_mesh(subdivisions=8, scale=1.0)
->>> bool(np.all(np.linalg.norm(mesh.points[:, :2], axis=1) <= 1.0 + 1e-12))
-False
+>>> round(float(np.max(np.linalg.norm(mesh.points[:, :2], axis=1))), 2)  # the skirt
+1.08
 """
 
 from __future__ import annotations

@@ -46,3 +46,26 @@ def world_surface(actor) -> pv.PolyData:
             cell_normals=False, split_vertices=False, auto_orient_normals=False
         )
     return mesh.transform(matrix_to_numpy(actor.GetMatrix()), inplace=False)
+
+
+def ray_caster(surface: pv.PolyData):
+    """``cast(origins, directions) -> (n,) bool`` against a surface, with VTK's
+    static cell locator (no trimesh import on the render path)."""
+    from vtkmodules.vtkCommonCore import reference
+    from vtkmodules.vtkCommonDataModel import vtkStaticCellLocator
+
+    locator = vtkStaticCellLocator()
+    locator.SetDataSet(surface)
+    locator.BuildLocator()
+    reach = 2.0 * float(surface.length or 1.0)
+
+    def cast(origins, directions):
+        out = np.zeros(len(origins), dtype=bool)
+        t, sub = reference(0.0), reference(0)
+        x, pcoords = [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]
+        for i, (o, d) in enumerate(zip(origins, directions, strict=True)):
+            end = o + reach * d
+            out[i] = bool(locator.IntersectWithLine(list(o), list(end), 0.0, t, x, pcoords, sub))
+        return out
+
+    return cast

@@ -69,20 +69,27 @@ def test_concave_reflectors_are_warned_about(mesh):
     pl.close()
 
 
-def test_concave_bowl_misses_its_self_reflection():
+def concave_bowl_errors(method="spheremap"):
+    """Wrong-pixel fractions of a bowl against the true mirror and the centroid truth."""
     pl = measure.new_plotter(160)
     scenes.add_room(pl, half_size=HALF)
     bowl = pv.Sphere(radius=1.5, start_phi=70, end_phi=180, theta_resolution=90, phi_resolution=90)
-    pl.add_mesh(bowl.rotate_x(80), dynamic_reflection={"resolution": 128})
+    pl.add_mesh(bowl.rotate_x(80), dynamic_reflection={"resolution": 128, "method": method})
     pl.camera_position = [(0.6, -4.2, 1.6), (0, 0, 0), (0, 0, 1)]
-    with pytest.warns(ReflectionAccuracyWarning):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ReflectionAccuracyWarning)
         image = pl.screenshot() / 255.0
     surface, _ = measure.error_against_truth(image, pl, mode="surface")
     centroid, _ = measure.error_against_truth(image, pl, mode="centroid")
     pl.close()
+    return surface["wrong_fraction"], centroid["wrong_fraction"]
+
+
+def test_concave_bowl_misses_its_self_reflection():
+    surface, centroid = concave_bowl_errors()
     # what it shows is the environment map's truth; the true mirror differs
-    assert centroid["wrong_fraction"] < 0.05
-    assert surface["wrong_fraction"] > 3 * centroid["wrong_fraction"]
+    assert centroid < 0.05
+    assert surface > 3 * centroid
 
 
 def test_convex_sphere_far_from_everything_warns_nothing(recwarn):
@@ -102,15 +109,15 @@ def test_camera_inside_the_reflector_warns_and_renders():
     assert image.std() > 0  # not a blank frame
 
 
-@pytest.mark.parametrize("scale", [1e-6, 1e-3, 1e3, 1e7])
-def test_extreme_scales(scale):
+def scaled_room_fraction(scale, method="spheremap"):
+    """Matching fraction of the room test with the whole scene scaled."""
     pl = pv.Plotter(off_screen=True, window_size=(160, 160))
     pl.background_color = (0.0, 0.0, 0.0)
     for actor in scenes.add_room(pl, half_size=HALF):
         actor.scale = (scale, scale, scale)
     reflector = pl.add_mesh(
         pv.Sphere(radius=1.0, theta_resolution=90, phi_resolution=90),
-        dynamic_reflection={"resolution": 128},
+        dynamic_reflection={"resolution": 128, "method": method},
     )
     reflector.scale = (scale, scale, scale)
     eye, focus, up = CAMERAS[1]
@@ -118,16 +125,26 @@ def test_extreme_scales(scale):
     pl.camera.clipping_range = (0.5 * scale, 40 * scale)
     fraction, _ = match_fraction(pl, reflector, bounds=scenes.room_bounds(HALF) * scale)
     pl.close()
-    assert fraction > 0.98
+    return fraction
 
 
-def test_non_uniform_actor_scale():
-    pl, reflector = room_plotter()
+@pytest.mark.parametrize("scale", [1e-6, 1e-3, 1e3, 1e7])
+def test_extreme_scales(scale):
+    assert scaled_room_fraction(scale) > 0.98
+
+
+def non_uniform_fraction(method="spheremap"):
+    """Matching fraction of an ellipsoid made by a non-uniform actor scale."""
+    pl, reflector = room_plotter(method=method)
     reflector.scale = (1.6, 1.0, 0.6)
     pl.camera_position = CAMERAS[1]
     fraction, _ = match_fraction(pl, reflector)
     pl.close()
-    assert fraction > 0.98
+    return fraction
+
+
+def test_non_uniform_actor_scale():
+    assert non_uniform_fraction() > 0.98
 
 
 @pytest.mark.parametrize("method", ["spheremap", "cubemap"])
@@ -159,3 +176,18 @@ def test_truth_scene_of_a_reflective_plotter_marks_reflectors():
     assert sum(m.reflector for m in scene.meshes) == 1
     assert metrics.psnr(np.zeros((2, 3)), np.zeros((2, 3))) == float("inf")
     assert vtkutil.matrix_to_numpy(reflector.GetMatrix()).shape == (4, 4)
+
+
+@pytest.mark.parametrize("method", ["spheremap", "cubemap"])
+def test_two_reflectors_see_each_other_the_right_way_round(method):
+    """Each reflector's lookup is turned to the other's face cameras while they
+    capture; without that the pair scored about 15 dB against the centroid truth."""
+    point = measure.measure(
+        lambda pl, options: scenes.add_chart_scene(pl, "two", options),
+        scene="two",
+        method=method,
+        resolution=128,
+        window=200,
+        frames=1,
+    )
+    assert point.psnr_centroid > 21.0
