@@ -9,6 +9,7 @@ import pyvista as pv
 
 import pvenvmap
 from pvenvmap import cube, roomcheck, scenes, spheremap, vtkutil
+from pvenvmap.diagnostics import ReflectionAccuracyWarning
 from pvenvmap.rays import ray_box_exit
 
 SIZE = 160
@@ -164,7 +165,11 @@ def test_non_sphere_reflectors(make_mesh, tmp_path):
     scenes.add_room(pl, half_size=HALF)
     reflector = pl.add_mesh(mesh, dynamic_reflection={"resolution": 128})
     pl.camera_position = [(0.5, -3.5, 3.0), (0, 0, 0), (0, 0, 1)]
-    fraction, _ = match_fraction(pl, reflector)
+    if make_mesh == "file":
+        fraction, _ = match_fraction(pl, reflector)
+    else:  # a torus's inner side sees itself: pvenvmap says so
+        with pytest.warns(ReflectionAccuracyWarning, match="concave"):
+            fraction, _ = match_fraction(pl, reflector)
     pl.close()
     assert fraction > 0.97
 
