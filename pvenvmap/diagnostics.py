@@ -71,8 +71,9 @@ def self_visibility(
         def cast(o, d):
             return raycast.first_hits(mesh, o, d).hit
 
-    rng = np.random.default_rng(seed)
-    pick = rng.choice(len(vertices), size=min(samples, len(vertices)), replace=False)
+    # Evenly spaced vertices and a fixed hash for the tilts: deterministic, and
+    # numpy.random (16 ms to import) stays off the first frame.
+    pick = np.unique(np.linspace(0, len(vertices) - 1, min(samples, len(vertices))).astype(int))
     scale = float(np.linalg.norm(vertices.max(axis=0) - vertices.min(axis=0)))
     hits = 0
     n = normals[pick] / np.linalg.norm(normals[pick], axis=1, keepdims=True)
@@ -81,7 +82,8 @@ def self_visibility(
         origins = vertices[pick] + sign * n * 1e-4 * scale
         directions = sign * n
         # cast along directions spread around the normal, as reflections are
-        tilt = rng.normal(size=directions.shape) * 0.5
+        k = np.arange(directions.size, dtype=float).reshape(directions.shape) + seed + sign
+        tilt = (np.modf(np.sin(k * 12.9898) * 43758.5453)[0]) * 0.5
         directions = (
             directions + tilt - np.sum(tilt * directions, axis=1, keepdims=True) * directions
         )
