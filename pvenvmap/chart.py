@@ -67,7 +67,7 @@ def pareto_front(points) -> list[int]:
     return front
 
 
-def run(*, sizes=FULL_SIZES, scenes=CHART_SCENES, methods=METHODS, window=None, frames=5):
+def run(*, sizes=FULL_SIZES, scenes=CHART_SCENES, methods=METHODS, window=None, frames=7):
     """Measure every point.
 
     Returns

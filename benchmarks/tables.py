@@ -1,0 +1,128 @@
+"""Markdown tables for the docs from saved chart.json / bench.json.
+
+python benchmarks/tables.py chart  docs/data/chart.json
+python benchmarks/tables.py angular docs/data/chart.json
+python benchmarks/tables.py bench  docs/data/bench.json
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import sys
+from pathlib import Path
+
+
+def chart_table(data) -> str:
+    points = data["points"]
+    scenes = list(dict.fromkeys(p["scene"] for p in points))
+    methods = list(dict.fromkeys(p["method"] for p in points))
+    lines = [
+        "Per scene and method at 256-px and 1024-px faces: ms added by a live update, PSNR (dB) "
+        "against the ideal environment map, and wrong pixels against the true mirror.",
+        "",
+        "| scene | method | 256 px: ms / PSNR / wrong | 1024 px: ms / PSNR / wrong |",
+        "| --- | --- | --- | --- |",
+    ]
+    for scene in scenes:
+        for method in methods:
+            cells = []
+            for size in (256, 1024):
+                p = next(
+                    (
+                        q
+                        for q in points
+                        if (q["scene"], q["method"], q["resolution"]) == (scene, method, size)
+                    ),
+                    None,
+                )
+                cells.append(
+                    "n/a"
+                    if p is None
+                    else f"{p['added_ms']:.0f} / {p['psnr_centroid']:.1f} / "
+                    f"{p['wrong_fraction']:.1%}"
+                )
+            lines.append(f"| {scene} | {method} | {cells[0]} | {cells[1]} |")
+    front = data["pareto_front"]
+    lines += [
+        "",
+        "Pareto front (method, face size): "
+        + "; ".join(
+            f"**{s}**: " + ", ".join(f"{m} {r}" for m, r in pts) for s, pts in front.items()
+        ),
+    ]
+    far = [p for p in points if p["scene"] == "far"]
+    best = max(far, key=lambda p: p["psnr_centroid"])
+    lines += [
+        "",
+        f"Best on `far` against the centroid truth: {best['method']} at {best['resolution']} px, "
+        f"{best['psnr_centroid']:.1f} dB (target >= 35 dB).",
+    ]
+    return "\n".join(lines)
+
+
+def angular_table(data) -> str:
+    angular = data["angular"]
+    edges = next(iter(angular.values()))["band_edges"]
+    bands = [f"{int(a)}-{int(b)}" for a, b in itertools.pairwise(edges)]
+    lines = [
+        "Angular error (degrees) of the direction looked up, p95 / p99 per band of reflection "
+        "angle; measurement floor (8-bit, two-pass code): "
+        f"{next(iter(angular.values()))['quantization_p99']:.3f} p99.",
+        "",
+        "| method | " + " | ".join(bands) + " |",
+        "| --- |" + " --- |" * len(bands),
+    ]
+    for method, v in angular.items():
+        cells = [
+            f"{a:.2f} / {b:.2f}"
+            for a, b in zip(v["angular_p95_by_band"], v["angular_p99_by_band"], strict=True)
+        ]
+        lines.append(f"| {method} | " + " | ".join(cells) + " |")
+    cube = angular.get("cubemap")
+    sphere = angular.get("spheremap")
+    lines.append("")
+    if cube:
+        worst = max(cube["angular_p99_by_band"])
+        verdict = "met" if worst <= 0.45 else "not met"
+        lines.append(f"- cube map p99 <= 0.45 deg in every band: worst {worst:.2f} deg: {verdict}.")
+    if sphere:
+        worst = max(sphere["angular_p95_by_band"][:5])
+        verdict = "met" if worst <= 1 else "not met"
+        lines.append(f"- sphere map p95 <= 1 deg up to 150 deg: worst {worst:.2f} deg: {verdict}.")
+    return "\n".join(lines)
+
+
+def bench_table(data) -> str:
+    rows = [
+        ("update_over_six_faces", "live update's added cost / six bare face renders", "<= 1.1"),
+        ("idle_over_plain", "frame where nothing changed / plain frame", "<= 1.05"),
+        ("readback_over_gpu", "CPU-readback pipeline's added cost / GPU pipeline's", ""),
+        ("reflectors_2_over_1", "2 live reflectors / 1 (added cost)", "linear: 2"),
+        ("reflectors_4_over_1", "4 live reflectors / 1 (added cost)", "linear: 4"),
+        ("heavy_over_light", "6 faces at 128 px: 5M-triangle / 50k-triangle environment", "<= 2"),
+        ("heavy_full_over_light", "the same without proxies (decimate=False)", ""),
+        ("proxy_psnr_loss_db", "PSNR lost to proxies (dB, against the ray-traced truth)", "<= 1"),
+        (
+            "import_seconds",
+            "seconds `import pvenvmap` adds to `import pyvista, pyvista.plotting`",
+            "<= 0.2",
+        ),
+        ("first_frame_ratio", "first reflective frame / first plain frame", "<= 1.5"),
+    ]
+    lines = ["| ratio | what | measured | target |", "| --- | --- | --- | --- |"]
+    for key, what, target in rows:
+        lines.append(f"| `{key}` | {what} | {data[key]:.3f} | {target} |")
+    ms = ", ".join(f"{k} {v:.1f}" for k, v in data["ms"].items())
+    lines += [
+        "",
+        f"Frame medians (ms, {data['window'][0]}x{data['window'][1]}, {data['face']}-px faces, "
+        f"{data['triangles']} environment triangles): {ms}.",
+    ]
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    kind, path = sys.argv[1], sys.argv[2]
+    data = json.loads(Path(path).read_text())
+    print({"chart": chart_table, "angular": angular_table, "bench": bench_table}[kind](data))
