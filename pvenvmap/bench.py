@@ -89,7 +89,7 @@ def _six_bare_faces(pl) -> float:
 
 @quiet_accuracy_warnings()
 def frame_ratios(
-    *, window=(640, 480), face: int = 256, triangles: int = 250_000, repeats: int = 15
+    *, window=(640, 480), face: int = 256, triangles: int = 250_000, repeats: int = 30
 ) -> dict:
     """The frame-cost ratios, interleaved."""
     from .readback import ReadbackReflection
@@ -109,7 +109,9 @@ def frame_ratios(
         pl.window_size = list(window)
         environment(pl, triangles=triangles)
         for k in range(count):
-            offset = (0.0, 0.0, 0.0) if count == 1 else (2.6 * (k - (count - 1) / 2), 0.0, 0.0)
+            # Stacked up the ring's axis, each reflector sees the same ring of
+            # objects, so a superlinear cost would be overhead, not scene.
+            offset = (0.0, 0.0, 2.6 * k)
             _reflector(pl, options, center=offset, implementation=implementation)
         pl.screenshot()
         plotters[name] = pl
@@ -123,17 +125,25 @@ def frame_ratios(
         for pl in plotters.values():
             pl.close()
     ms = {name: 1000 * float(np.median(v)) for name, v in samples.items()}
-    added = ms["live"] - ms["plain"]
+    t = {name: np.asarray(v) for name, v in samples.items()}
+    added = t["live"] - t["plain"]
+
+    def paired(values) -> float:
+        # Ratios within each round of the interleaved loop, then the median:
+        # drift in the machine's speed cancels within a round.
+        return float(np.median(values))
+
     return {
         "window": list(window),
         "face": face,
         "triangles": triangles,
+        "repeats": repeats,
         "ms": ms,
-        "update_over_six_faces": added / ms["six_faces"],
-        "idle_over_plain": ms["idle"] / ms["plain"],
-        "readback_over_gpu": (ms["readback"] - ms["plain"]) / added,
-        "reflectors_2_over_1": (ms["live_x2"] - ms["plain"]) / added,
-        "reflectors_4_over_1": (ms["live_x4"] - ms["plain"]) / added,
+        "update_over_six_faces": paired(added / t["six_faces"]),
+        "idle_over_plain": paired(t["idle"] / t["plain"]),
+        "readback_over_gpu": paired((t["readback"] - t["plain"]) / added),
+        "reflectors_2_over_1": paired((t["live_x2"] - t["plain"]) / added),
+        "reflectors_4_over_1": paired((t["live_x4"] - t["plain"]) / added),
     }
 
 
@@ -296,7 +306,7 @@ def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
     else:
         frames = frame_ratios(window=window)
         proxies = proxy_ratios()
-        cold = cold_start()
+        cold = cold_start(repeats=9)
     results = {**frames, **{k: v for k, v in proxies.items() if k != "ms"}, **cold}
     results["proxy_ms"] = proxies["ms"]
     out = Path(output_dir)
