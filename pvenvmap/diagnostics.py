@@ -11,10 +11,10 @@ import warnings
 
 import numpy as np
 
-NEAR_RATIO = 3.0
-"""An object whose bounds come within this many reflector radii of the
-centroid shows with a visible parallax error (measured: >5% wrong pixels
-below about 3 radii)."""
+NEAR_RATIO = 2.0
+"""An object whose surface comes within this many reflector radii of the
+centroid shows with a visible parallax error.  Measured (docs/accuracy.md):
+13% wrong pixels at 1.5 radii, 7% at 3, against a 5% floor at 8 radii."""
 
 
 class ReflectionAccuracyWarning(UserWarning):

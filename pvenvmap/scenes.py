@@ -64,17 +64,17 @@ def add_demo_scene(plotter, *, method: str = "spheremap") -> object:
     pyvista.Actor
         The reflector.
     """
-    floor = pv.Plane(center=(0, 0, -1.2), i_size=14, j_size=14, i_resolution=14, j_resolution=14)
+    floor = pv.Plane(center=(0, 0, -2.5), i_size=14, j_size=14, i_resolution=14, j_resolution=14)
     checker = (np.add.outer(np.arange(14), np.arange(14)) % 2).ravel()
     floor.cell_data["checker"] = checker
     plotter.add_mesh(floor, scalars="checker", cmap=["#303040", "#e8e8e8"], show_scalar_bar=False)
     objects = [
         (pv.Cube(center=(3.0, 0.0, 0.0)), "tomato"),
-        (pv.Cone(center=(-3.0, 0.5, 0.0), direction=(0, 0, 1), height=2.0, radius=0.8), "gold"),
+        (pv.Cone(center=(-3.5, 0.5, 0.0), direction=(0, 0, 1), height=2.0, radius=0.8), "gold"),
         (pv.Cylinder(center=(0.0, 3.2, 0.0), direction=(0, 0, 1), radius=0.7), "seagreen"),
-        (pv.Sphere(radius=0.8, center=(0.5, -3.0, 0.0)), "royalblue"),
+        (pv.Sphere(radius=0.8, center=(0.5, -3.5, 0.0)), "royalblue"),
         (
-            pv.ParametricTorus(ringradius=1.0, crosssectionradius=0.3).translate((-2.5, -2.5, 0.0)),
+            pv.ParametricTorus(ringradius=1.0, crosssectionradius=0.3).translate((-3.0, -3.0, 0.0)),
             "orchid",
         ),
     ]
