@@ -11,6 +11,13 @@ from typing import NamedTuple
 import numpy as np
 import trimesh
 
+try:  # pragma: no cover - depends on the optional extra
+    import embreex  # noqa: F401
+
+    _HAVE_EMBREE = True
+except ImportError:  # pragma: no cover
+    _HAVE_EMBREE = False
+
 
 class Hits(NamedTuple):
     """First hits of a batch of rays.
@@ -74,11 +81,18 @@ def first_hits(mesh: trimesh.Trimesh, origins, directions, vertex_normals=None) 
     triangle = np.full(n, -1, dtype=np.int64)
     points = np.full((n, 3), np.nan)
     if n and len(mesh.faces):
-        locations, ray_index, tri_index = mesh.ray.intersects_location(
-            (origins - center) / size, directions, multiple_hits=False
-        )
-        triangle[ray_index] = tri_index
-        points[ray_index] = locations * size + center
+        # trimesh's own intersector (no Embree) pairs every ray with every
+        # triangle whose box its box touches (all of them, for rays inside a
+        # room): about 2 million pairs a batch keeps that to a few hundred MB.
+        batch = n if _HAVE_EMBREE else max(16, 2_000_000 // len(mesh.faces))
+        scaled = (origins - center) / size
+        for start in range(0, n, batch):
+            stop = min(start + batch, n)
+            locations, ray_index, tri_index = mesh.ray.intersects_location(
+                scaled[start:stop], directions[start:stop], multiple_hits=False
+            )
+            triangle[ray_index + start] = tri_index
+            points[ray_index + start] = locations * size + center
     hit = triangle >= 0
     distance = np.full(n, np.inf)
     distance[hit] = np.linalg.norm(points[hit] - origins[hit], axis=1)
