@@ -102,7 +102,7 @@ class RenderTarget:
 
 @contextlib.contextmanager
 def saved_framebuffers(render_window):
-    """Save and restore framebuffer bindings and the scissor test."""
+    """Save and restore the draw and read framebuffer bindings."""
     state = render_window.GetState()
     state.PushFramebufferBindings()
     try:

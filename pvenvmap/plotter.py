@@ -18,6 +18,7 @@ from pyvista.plotting.plotter import BasePlotter
 
 from .options import ReflectionOptions, parse_options
 from .reflector import DynamicReflection
+from .vtkutil import eye_to_world
 
 _PATCH_MARK = "__pvenvmap_original__"
 
@@ -129,7 +130,7 @@ class Reflections:
         if len(mine) > 1:
             # A capture turned the others' lookups to its face cameras; turn
             # them back to the main camera for the frame itself.
-            view = _view_rotation(renderer)
+            view = eye_to_world(renderer)
             for reflection in mine:
                 reflection.face_view(view)
 
@@ -156,14 +157,6 @@ class Reflections:
         self._drop_idle_observers()
 
     __plotter_deep_clean__ = __plotter_close__
-
-
-def _view_rotation(renderer):
-    from . import cube
-    from .vtkutil import matrix_to_numpy
-
-    view = matrix_to_numpy(renderer.GetActiveCamera().GetViewTransformMatrix())
-    return cube.eye_to_world_from_view_matrix(view)
 
 
 def _patched_signature(original) -> inspect.Signature:

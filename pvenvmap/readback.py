@@ -14,7 +14,7 @@ from vtkmodules.util.numpy_support import numpy_to_vtk
 
 from . import _vtk as vtk
 from . import cube, shaders
-from .capture import clipping_range, world_lights
+from .capture import clipping_range
 from .gl import saved_framebuffers
 from .reflector import DynamicReflection
 
@@ -45,12 +45,12 @@ class ReadbackReflection(DynamicReflection):
         actor.GetProperty().RemoveTexture(shaders.TEXTURE_NAME)
         actor.GetProperty().SetTexture(shaders.TEXTURE_NAME, self.cpu_map)
 
-    def _render_faces(self, props, face_size, faces) -> None:
+    def _render_faces(self, props, lights, face_size, faces) -> None:
         scale = cube.fov_scale(face_size) if self.options.seam_fix else 1.0
         centroid = self.centroid()
         frames = self._frames()
         capture = self.capture
-        capture._sync(props, world_lights(self.renderer), self.renderer.GetBackground())
+        capture._sync(props, lights, self.renderer.GetBackground())
         capture.face.ensure_size(face_size, face_size)
         capture.face_size, capture.scale = face_size, scale
         atlas = getattr(self, "_cpu_pixels", None)

@@ -25,13 +25,6 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from . import raycast, rays, spheremap
 
-try:  # pragma: no cover - depends on the optional extra
-    import embreex  # noqa: F401
-
-    HAVE_EMBREE = True
-except ImportError:  # pragma: no cover
-    HAVE_EMBREE = False
-
 
 @dataclass
 class SceneMesh:

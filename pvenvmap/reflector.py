@@ -16,7 +16,7 @@ import warnings
 
 import numpy as np
 
-from . import cube, diagnostics, shaders
+from . import cube, diagnostics, shaders, vtkutil
 from .capture import CubeCapture, clipping_range, scene_props, world_lights
 from .gl import RenderTarget, blit, saved_framebuffers
 from .options import ReflectionOptions
@@ -157,7 +157,7 @@ class DynamicReflection:
         )
         return int(min(2 * face_size, shown, min(self.window.GetSize())))
 
-    def _scene_key(self, props, eye_to_world, face_size):
+    def _scene_key(self, props, lights, eye_to_world, face_size):
         scene = tuple((id(p), p.GetRedrawMTime(), p.GetVisibility()) for p in props)
         # World-space light parameters, not MTimes: VTK touches camera lights
         # every frame.  A headlight moves with the camera, so it does change
@@ -171,7 +171,7 @@ class DynamicReflection:
                 light.GetPositional(),
                 light.GetConeAngle(),
             )
-            for light in world_lights(self.renderer)
+            for light in lights
         )
         view = np.round(eye_to_world, 9).tobytes() if self.options.view_dependent else b""
         return (
@@ -208,13 +208,11 @@ class DynamicReflection:
             one's faces, and their lookups are turned to each face camera.
         """
         self._others = [o for o in others if o is not self]
-        camera = self.renderer.GetActiveCamera()
-        eye_to_world = cube.eye_to_world_from_view_matrix(
-            _to_numpy(camera.GetViewTransformMatrix())
-        )
+        eye_to_world = vtkutil.eye_to_world(self.renderer)
         props = scene_props(self.renderer, exclude=(self.actor,))
         face_size = self.face_size()
-        key = self._scene_key(props, eye_to_world, face_size)
+        lights = world_lights(self.renderer)  # once a frame: the key and the capture share it
+        key = self._scene_key(props, lights, eye_to_world, face_size)
         if not self._pending_faces and self._wants_capture(key):
             if key != self._checked_key:  # "always" recaptures; the checks need not repeat
                 self._checked_key = key
@@ -230,7 +228,7 @@ class DynamicReflection:
         if self._pending_faces:
             count = self.options.faces_per_frame
             faces, self._pending_faces = self._pending_faces[:count], self._pending_faces[count:]
-            self._render_faces(props, face_size, faces)
+            self._render_faces(props, lights, face_size, faces)
             if not self._pending_faces:
                 self._finish_capture(face_size)
         self.face_view(eye_to_world)
@@ -254,7 +252,7 @@ class DynamicReflection:
             return gl_cube_frames()
         return cube.face_frames(self._pending_frame)
 
-    def _render_faces(self, props, face_size, faces) -> None:
+    def _render_faces(self, props, lights, face_size, faces) -> None:
         widen = self.options.seam_fix and self.static is None
         scale = cube.fov_scale(face_size) if widen else 1.0
         if self.capture.face_size not in (0, face_size):
@@ -264,7 +262,7 @@ class DynamicReflection:
         drawn = self.proxies.select(props, centroid, face_size) if self.options.decimate else props
         self.capture.capture(
             props=drawn,
-            lights=world_lights(self.renderer),
+            lights=lights,
             background=self.renderer.GetBackground(),
             centroid=centroid,
             frames=self._frames(),
@@ -372,7 +370,7 @@ def _world_points(actor) -> np.ndarray:
     if data is None or not hasattr(data, "GetPoints") or data.GetPoints() is None:
         return np.zeros((0, 3))
     points = vtk_to_numpy(data.GetPoints().GetData()).astype(float)
-    matrix = _to_numpy(actor.GetMatrix())
+    matrix = vtkutil.matrix_to_numpy(actor.GetMatrix())
     return points @ matrix[:3, :3].T + matrix[:3, 3]
 
 
@@ -383,7 +381,7 @@ def _surface_distance(prop, point) -> float:
     data = prop.GetMapper().GetInput() if prop.IsA("vtkActor") and prop.GetMapper() else None
     if data is None or data.GetNumberOfCells() == 0:
         return diagnostics.bounds_distance(point, prop.GetBounds())
-    matrix = _to_numpy(prop.GetMatrix())
+    matrix = vtkutil.matrix_to_numpy(prop.GetMatrix())
     inverse = np.linalg.inv(matrix)
     local = inverse[:3, :3] @ np.asarray(point, float) + inverse[:3, 3]
     locator = vtk.vtkCellLocator()
@@ -393,7 +391,3 @@ def _surface_distance(prop, point) -> float:
     locator.FindClosestPoint(list(local), closest, vtk.mutable(0), vtk.mutable(0), vtk.mutable(0.0))
     world = matrix[:3, :3] @ np.asarray(closest) + matrix[:3, 3]
     return float(np.linalg.norm(world - point))
-
-
-def _to_numpy(matrix) -> np.ndarray:
-    return np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])

@@ -11,6 +11,14 @@ def matrix_to_numpy(matrix) -> np.ndarray:
     return np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])
 
 
+def eye_to_world(renderer) -> np.ndarray:
+    """(3, 3) rotation from the renderer's camera (eye) frame to the world."""
+    from .cube import eye_to_world_from_view_matrix
+
+    view = matrix_to_numpy(renderer.GetActiveCamera().GetViewTransformMatrix())
+    return eye_to_world_from_view_matrix(view)
+
+
 def camera_matrices(renderer) -> tuple[np.ndarray, np.ndarray]:
     """World-to-NDC and world-to-eye matrices of a renderer's camera.
 
