@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import functools
 import inspect
+import warnings
 from typing import Any
 
 import pyvista as pv
@@ -125,8 +126,19 @@ class Reflections:
     def _on_render(self, renderer, _obj=None, _event=None) -> None:
         self._prune()
         mine = [r for r in self._items.values() if r.renderer is renderer]
-        for reflection in mine:
-            reflection.on_render(mine)
+        for reflection in list(mine):
+            try:
+                reflection.on_render(mine)
+            except Exception as error:
+                # An exception escaping a VTK observer aborts the interpreter;
+                # drop this reflection instead and say why, loudly.
+                self.remove(reflection.actor)
+                mine.remove(reflection)
+                warnings.warn(
+                    f"dynamic reflection disabled on an actor after an error: {error!r}",
+                    RuntimeWarning,
+                    stacklevel=2,
+                )
         if len(mine) > 1:
             # A capture turned the others' lookups to its face cameras; turn
             # them back to the main camera for the frame itself.

@@ -167,3 +167,19 @@ def test_subclasses_and_subplots():
     assert props.GetNumberOfItems() == 1
     assert image.shape == (120, 240, 3)
     pl.close()
+
+
+def test_an_error_while_rendering_disables_the_reflection_instead_of_aborting(monkeypatch):
+    pl = pv.Plotter(off_screen=True, window_size=(100, 100))
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
+
+    def broken(self, others=()):
+        raise RuntimeError("capture failed")
+
+    monkeypatch.setattr(pvenvmap.DynamicReflection, "on_render", broken)
+    with pytest.warns(RuntimeWarning, match="capture failed"):
+        image = pl.screenshot()
+    assert actor not in pl.reflections
+    assert actor.GetShaderProperty().GetNumberOfShaderReplacements() == 0
+    assert image.shape == (100, 100, 3)
+    pl.close()
