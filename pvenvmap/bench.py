@@ -72,7 +72,7 @@ def _frame(pl) -> float:
 
 
 def _six_bare_faces(pl) -> float:
-    """Six face renders into the face framebuffer: no blits, no remap, no checks."""
+    """Six face renders into their framebuffers: no blits, no remap, no checks."""
     from .gl import saved_framebuffers
 
     reflection = next(iter(pl.reflections))
@@ -80,8 +80,8 @@ def _six_bare_faces(pl) -> float:
     window.MakeCurrent()
     start = time.perf_counter()
     with saved_framebuffers(window):
-        reflection.capture.face.bind_for_drawing()
-        for ren in reflection.capture.renderers:
+        for target, ren in zip(reflection.capture.faces, reflection.capture.renderers, strict=True):
+            target.bind_for_drawing()
             ren.Render()
     window.WaitForCompletion()
     return time.perf_counter() - start
@@ -115,35 +115,50 @@ def frame_ratios(
             _reflector(pl, options, center=offset, implementation=implementation)
         pl.screenshot()
         plotters[name] = pl
-    samples = {name: [] for name in [*variants, "six_faces"]}
+    # Each turn renders one plotter twice.  The first frame follows another
+    # heavy plotter's, which on llvmpipe makes a live update ~10 ms dearer
+    # (a tiny plotter in between does not: likely evicted CPU caches); the
+    # second follows its own, as in an app that redraws one window.  The
+    # ratios use the second ("warm"); the first ("cold") are reported too.
+    warm = {name: [] for name in [*variants, "six_faces"]}
+    cold = {name: [] for name in [*variants, "six_faces"]}
     try:
         for _ in range(repeats):
+            cold["six_faces"].append(_six_bare_faces(plotters["live"]))
             for name, pl in plotters.items():
-                samples[name].append(_frame(pl))
-            samples["six_faces"].append(_six_bare_faces(plotters["live"]))
+                cold[name].append(_frame(pl))
+                warm[name].append(_frame(pl))
+                if name == "live":
+                    warm["six_faces"].append(_six_bare_faces(pl))
     finally:
         for pl in plotters.values():
             pl.close()
-    ms = {name: 1000 * float(np.median(v)) for name, v in samples.items()}
-    t = {name: np.asarray(v) for name, v in samples.items()}
-    added = t["live"] - t["plain"]
-
-    def paired(values) -> float:
-        # Ratios within each round of the interleaved loop, then the median:
-        # drift in the machine's speed cancels within a round.
-        return float(np.median(values))
-
     return {
         "window": list(window),
         "face": face,
         "triangles": triangles,
         "repeats": repeats,
-        "ms": ms,
-        "update_over_six_faces": paired(added / t["six_faces"]),
-        "idle_over_plain": paired(t["idle"] / t["plain"]),
-        "readback_over_gpu": paired((t["readback"] - t["plain"]) / added),
-        "reflectors_2_over_1": paired((t["live_x2"] - t["plain"]) / added),
-        "reflectors_4_over_1": paired((t["live_x4"] - t["plain"]) / added),
+        "ms": _medians_ms(warm),
+        **_frame_ratio_values(warm),
+        "cold": {"ms": _medians_ms(cold), **_frame_ratio_values(cold)},
+    }
+
+
+def _medians_ms(samples: dict) -> dict:
+    return {name: 1000 * float(np.median(v)) for name, v in samples.items()}
+
+
+def _frame_ratio_values(samples: dict) -> dict:
+    # Ratios within each round of the interleaved loop, then the median:
+    # drift in the machine's speed cancels within a round.
+    t = {name: np.asarray(v) for name, v in samples.items()}
+    added = t["live"] - t["plain"]
+    return {
+        "update_over_six_faces": float(np.median(added / t["six_faces"])),
+        "idle_over_plain": float(np.median(t["idle"] / t["plain"])),
+        "readback_over_gpu": float(np.median((t["readback"] - t["plain"]) / added)),
+        "reflectors_2_over_1": float(np.median((t["live_x2"] - t["plain"]) / added)),
+        "reflectors_4_over_1": float(np.median((t["live_x4"] - t["plain"]) / added)),
     }
 
 
@@ -302,19 +317,19 @@ def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
     if quick:
         frames = frame_ratios(window=(320, 240), face=64, triangles=20_000, repeats=4)
         proxies = proxy_ratios(face=64, heavy=400_000, light=20_000, repeats=3)
-        cold = cold_start(repeats=1)
+        start = cold_start(repeats=1)
     else:
         frames = frame_ratios(window=window)
         proxies = proxy_ratios()
-        cold = cold_start(repeats=9)
-    results = {**frames, **{k: v for k, v in proxies.items() if k != "ms"}, **cold}
+        start = cold_start(repeats=9)
+    results = {**frames, **{k: v for k, v in proxies.items() if k != "ms"}, **start}
     results["proxy_ms"] = proxies["ms"]
     out = Path(output_dir)
     out.mkdir(parents=True, exist_ok=True)
     with open(out / "bench.json", "w") as f:
         json.dump(results, f, indent=1)
     plot(results, out / "bench.png")
-    print(f"{'measure':<24}{'value':>10}{'target':>10}")
+    print(f"{'measure':<24}{'value':>10}{'target':>10}{'cold':>10}")
     for name in (
         "update_over_six_faces",
         "idle_over_plain",
@@ -328,7 +343,12 @@ def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
         "first_frame_ratio",
     ):
         target = TARGETS.get(name)
-        print(f"{name:<24}{results[name]:>10.3f}{'' if target is None else f'<= {target}':>10}")
+        after_other = results["cold"].get(name)
+        print(
+            f"{name:<24}{results[name]:>10.3f}{'' if target is None else f'<= {target}':>10}"
+            f"{'' if after_other is None else f'{after_other:.3f}':>10}"
+        )
+    print("cold: the frame right after another plotter's (see frame_ratios)")
     print("frame ms:", {k: round(v, 2) for k, v in frames["ms"].items()})
     print(f"wrote {out / 'bench.json'} and {out / 'bench.png'}")
     return 0

@@ -2,8 +2,10 @@
 
 Six ``vtkRenderer`` objects share the plotter's render window (and so its GL
 context and the actors' GPU buffers) without being added to it.  Each face is
-rendered into one square framebuffer and blitted into its slot of the atlas,
-all on the GPU.
+rendered into its own square framebuffer; once all are drawn they are
+blitted into their slots of the atlas, all on the GPU.  (A blit must wait for
+the face it copies to finish rendering; blitting each face as soon as it was
+drawn stalled the pipeline: 0.64 ms a face on llvmpipe at 64 px.)
 """
 
 from __future__ import annotations
@@ -86,14 +88,16 @@ def clipping_range(centroid, bounds_list, *, scale: float = 1.0, floor_ratio: fl
         ``(near, far)``; ``(1e-3, 1.0)`` when there is nothing to see.
     """
     c = np.asarray(centroid, dtype=float)
-    nearest, farthest = np.inf, 0.0
-    for b in bounds_list:
-        lo, hi = np.array(b[0::2], dtype=float), np.array(b[1::2], dtype=float)
-        if not np.all(np.isfinite(lo)) or np.any(lo > hi):
-            continue
-        corners = np.array(np.meshgrid(*zip(lo, hi, strict=True), indexing="ij")).reshape(3, -1).T
-        farthest = max(farthest, float(np.max(np.linalg.norm(corners - c, axis=1))))
-        nearest = min(nearest, float(np.linalg.norm(np.clip(c, lo, hi) - c)))
+    b = np.asarray(list(bounds_list), dtype=float).reshape(-1, 6)
+    lo, hi = b[:, 0::2], b[:, 1::2]
+    valid = np.all(np.isfinite(b), axis=1) & np.all(lo <= hi, axis=1)
+    lo, hi = lo[valid], hi[valid]
+    farthest = 0.0
+    if len(lo):
+        # the farthest corner of a box is, per axis, the bound farther from c
+        corner = np.where(np.abs(lo - c) > np.abs(hi - c), lo, hi)
+        farthest = float(np.max(np.linalg.norm(corner - c, axis=1)))
+        nearest = float(np.min(np.linalg.norm(np.clip(c, lo, hi) - c, axis=1)))
     if farthest == 0.0:
         return 1e-3, 1.0
     far = farthest * 1.01
@@ -120,7 +124,7 @@ class CubeCapture:
             ren.AutomaticLightCreationOff()
             ren.SetUseDepthPeeling(False)
             self.renderers.append(ren)
-        self.face = RenderTarget(render_window)
+        self.faces = [RenderTarget(render_window) for _ in cube.FACE_NAMES]
         self.atlas = RenderTarget(render_window, depth=False)
         self.face_size = 0
         self.scale = 1.0
@@ -186,29 +190,31 @@ class CubeCapture:
                 f"({min(width, height)} px)"
             )
         self._sync(props, lights, background)
-        self.face.ensure_size(face_size, face_size)
+        for target in self.faces:
+            target.ensure_size(face_size, face_size)
         self.atlas.ensure_size(cube.ATLAS_COLUMNS * face_size, cube.ATLAS_ROWS * face_size)
         self.face_size, self.scale = face_size, scale
         angle = cube.view_angle_degrees(scale)
         centroid = np.asarray(centroid, dtype=float)
-        indices = range(len(frames)) if faces is None else faces
+        indices = list(range(len(frames)) if faces is None else faces)
         with saved_framebuffers(self._window) as state:
             for i in indices:
                 frame = frames[i]
                 ren = self.place_face_camera(i, frame, centroid, angle, clip)
                 if before_face is not None:
                     before_face(np.column_stack([frame.right, frame.up, -frame.forward]))
-                self.face.bind_for_drawing()
+                self.faces[i].bind_for_drawing()
                 ren.Render()
+                self.faces_rendered += 1
+            for i in indices:
                 column, row = i % cube.ATLAS_COLUMNS, i // cube.ATLAS_COLUMNS
                 blit(
                     state,
-                    self.face,
+                    self.faces[i],
                     self.atlas,
                     (0, 0, face_size, face_size),
                     (column * face_size, row * face_size, face_size, face_size),
                 )
-                self.faces_rendered += 1
 
     def place_face_camera(self, index: int, frame, centroid, angle: float, clip):
         """Aim face renderer ``index`` along ``frame``; return the renderer."""
@@ -229,5 +235,6 @@ class CubeCapture:
             ren.RemoveAllViewProps()
             ren.RemoveAllLights()
         self._props = []
-        self.face.release()
+        for target in self.faces:
+            target.release()
         self.atlas.release()

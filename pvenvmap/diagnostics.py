@@ -7,6 +7,7 @@ The thresholds come from the failure-regime study (docs/accuracy.md).
 from __future__ import annotations
 
 import contextlib
+import sys
 import warnings
 
 import numpy as np
@@ -90,6 +91,21 @@ def self_visibility(
         directions /= np.linalg.norm(directions, axis=1, keepdims=True)
         hits += int(np.sum(cast(origins, directions)))
     return hits / (len(sides) * len(pick))
+
+
+def user_stacklevel() -> int:
+    """``stacklevel`` for ``warnings.warn`` that names the caller's own line.
+
+    Counts the frames above the caller that belong to pvenvmap or pyvista
+    (a warning raised while rendering would otherwise point inside them).
+    """
+    level, frame = 1, sys._getframe(1)
+    while frame is not None and frame.f_globals.get("__name__", "").split(".")[0] in (
+        "pvenvmap",
+        "pyvista",
+    ):
+        frame, level = frame.f_back, level + 1
+    return level
 
 
 @contextlib.contextmanager

@@ -5,6 +5,8 @@ from __future__ import annotations
 import dataclasses
 from typing import Any
 
+from .spheremap import auto_subdivisions
+
 METHODS = ("spheremap", "spheremap_vertex", "cubemap", "pbr_static")
 """Reflection methods; the first is the default (the seed's, per fragment)."""
 
@@ -49,10 +51,13 @@ class ReflectionOptions:
         In the capture, draw environment actors that carry far more
         triangles than a face can show as cached decimated proxies, and skip
         actors under a pixel (:mod:`pvenvmap.proxies`).
-    subdivisions : int, default: 32
+    subdivisions : int or "auto", default: "auto"
         Quads along each cube-face edge of the disc mesh.  The disc's linear
-        interpolation errs by at most about 0.2 degrees below 150 degrees
-        from the view axis at 32, 0.8 at 16 (error falls as 1/n^2).
+        interpolation errs by at most about 0.23 degrees below 150 degrees
+        from the view axis at 32, 0.9 at 16 (error falls as 1/n^2).
+        ``"auto"`` picks the coarsest mesh whose error stays under half a
+        face texel (:func:`pvenvmap.spheremap.auto_subdivisions`: 17 for
+        64-px faces, 33 for 256, 46 for 512).
     """
 
     method: str = "spheremap"
@@ -62,7 +67,7 @@ class ReflectionOptions:
     reflectivity: float = 1.0
     seam_fix: bool = True
     decimate: bool = True
-    subdivisions: int = 32
+    subdivisions: int | str = "auto"
 
     def __post_init__(self) -> None:
         _check_choice("method", self.method, METHODS)
@@ -72,7 +77,8 @@ class ReflectionOptions:
                 "resolution", self.resolution, MIN_RESOLUTION, MAX_RESOLUTION, extra='or "auto"'
             )
         _check_int("faces_per_frame", self.faces_per_frame, 1, 6)
-        _check_int("subdivisions", self.subdivisions, 1, 256)
+        if self.subdivisions != "auto":
+            _check_int("subdivisions", self.subdivisions, 1, 256, extra='or "auto"')
         if isinstance(self.reflectivity, bool) or not isinstance(self.reflectivity, (int, float)):
             raise TypeError(
                 f"dynamic_reflection option 'reflectivity' must be a number in [0, 1], "
@@ -89,6 +95,12 @@ class ReflectionOptions:
                     f"dynamic_reflection option {name!r} must be a bool, "
                     f"got {type(getattr(self, name)).__name__}"
                 )
+
+    def subdivisions_for(self, face_size: int) -> int:
+        """Disc-mesh subdivisions for faces of ``face_size`` pixels."""
+        if self.subdivisions == "auto":
+            return auto_subdivisions(face_size)
+        return int(self.subdivisions)
 
     @property
     def view_dependent(self) -> bool:

@@ -51,7 +51,8 @@ class ReadbackReflection(DynamicReflection):
         frames = self._frames()
         capture = self.capture
         capture._sync(props, lights, self.renderer.GetBackground())
-        capture.face.ensure_size(face_size, face_size)
+        for target in capture.faces:
+            target.ensure_size(face_size, face_size)
         capture.face_size, capture.scale = face_size, scale
         atlas = getattr(self, "_cpu_pixels", None)
         if atlas is None or atlas.shape[0] != 2 * face_size:
@@ -61,9 +62,9 @@ class ReadbackReflection(DynamicReflection):
         for i in faces:
             ren = capture.place_face_camera(i, frames[i], centroid, angle, clip)
             with saved_framebuffers(self.window):
-                capture.face.bind_for_drawing()
+                capture.faces[i].bind_for_drawing()
                 ren.Render()
-            face = capture.face.read_rgb()[::-1]
+            face = capture.faces[i].read_rgb()[::-1]
             row, column = i // 3, i % 3
             atlas[
                 row * face_size : (row + 1) * face_size,
@@ -74,7 +75,7 @@ class ReadbackReflection(DynamicReflection):
 
     def _finish_capture(self, face_size: int) -> None:
         _texture_from_rgb(self.cpu_atlas, self._cpu_pixels)
-        self.remap.set_mesh(self.options.subdivisions, self.capture.scale)
+        self.remap.set_mesh(self.options.subdivisions_for(face_size), self.capture.scale)
         self.remap.render(self.map_size(face_size), self.renderer.GetBackground())
         _texture_from_rgb(self.cpu_map, self.remap.target.read_rgb()[::-1])
         self._map_frame = self._pending_frame

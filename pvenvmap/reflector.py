@@ -106,6 +106,10 @@ class DynamicReflection:
             prop.LightingOn()
             prop.SetTexture(shaders.TEXTURE_NAME, self.map_target.texture)
             self._set_uniforms(np.eye(3), scale=1.0)
+        # The concavity check depends on the reflector's shape alone: done as
+        # it is added (its warning then points at the add_mesh line) and
+        # again whenever its data changes.
+        self._check_shape_if_changed()
 
     # -- what the map depends on -------------------------------------------------
     def centroid(self) -> np.ndarray:
@@ -137,7 +141,7 @@ class DynamicReflection:
                 warnings.warn(
                     f"dynamic_reflection resolution {wanted} exceeds the render window's "
                     f"smaller side ({limit} px); faces are rendered at {limit} px",
-                    stacklevel=2,
+                    stacklevel=diagnostics.user_stacklevel(),
                 )
                 self._warned_size = True
         return max(1, min(wanted, limit))
@@ -217,10 +221,7 @@ class DynamicReflection:
             if key != self._checked_key:  # "always" recaptures; the checks need not repeat
                 self._checked_key = key
                 self.check_scene(props)
-            shape_mtime = self.actor.GetMapper().GetInput().GetMTime()
-            if shape_mtime != self._shape_checked_mtime:
-                self._shape_checked_mtime = shape_mtime
-                self.check_shape()
+            self._check_shape_if_changed()
             self._pending_faces = list(range(6))
             self._pending_frame = eye_to_world if self.options.view_dependent else np.eye(3)
             self._requested = False
@@ -283,7 +284,7 @@ class DynamicReflection:
             with saved_framebuffers(self.window) as state:
                 blit(state, atlas, self.map_target, (0, 0, *atlas.size), (0, 0, *atlas.size))
         if self.remap is not None:
-            self.remap.set_mesh(self.options.subdivisions, self.capture.scale)
+            self.remap.set_mesh(self.options.subdivisions_for(face_size), self.capture.scale)
             self.remap.render(self.map_size(face_size), self.renderer.GetBackground())
         self._map_frame = self._pending_frame
         self.captures += 1
@@ -338,6 +339,14 @@ class DynamicReflection:
                 "surface seen from inside is not meaningful",
             )
 
+    def _check_shape_if_changed(self) -> None:
+        data = self.actor.GetMapper().GetInput() if self.actor.GetMapper() else None
+        if data is None:
+            return
+        if data.GetMTime() != self._shape_checked_mtime:
+            self._shape_checked_mtime = data.GetMTime()
+            self.check_shape()
+
     def check_shape(self) -> None:
         """Warn if the reflector is concave (it would see itself)."""
         from .vtkutil import ray_caster, world_surface
@@ -360,7 +369,11 @@ class DynamicReflection:
     def _warn_once(self, cause: str, message: str) -> None:
         if cause not in self._warned:
             self._warned.add(cause)
-            warnings.warn(message, diagnostics.ReflectionAccuracyWarning, stacklevel=3)
+            warnings.warn(
+                message,
+                diagnostics.ReflectionAccuracyWarning,
+                stacklevel=diagnostics.user_stacklevel(),
+            )
 
 
 def _world_points(actor) -> np.ndarray:

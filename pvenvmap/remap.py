@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 
@@ -27,6 +29,18 @@ def disc_polydata(mesh: spheremap.DiscMesh) -> vtk.vtkPolyData:
     tcoords.SetName("atlas")
     poly.GetPointData().SetTCoords(tcoords)
     return poly
+
+
+@functools.lru_cache(maxsize=16)
+def cached_disc(subdivisions: int, scale: float) -> tuple[spheremap.DiscMesh, vtk.vtkPolyData]:
+    """The disc mesh and its polydata, shared by every remap in the process.
+
+    Under ``resolution="auto"`` zooming changes the face size and with it
+    the mesh; the cache makes zooming back and forth free.  Treat both as
+    read-only.
+    """
+    mesh = spheremap.disc_mesh(subdivisions=subdivisions, scale=scale)
+    return mesh, disc_polydata(mesh)
 
 
 class DiscRemap:
@@ -69,8 +83,8 @@ class DiscRemap:
         key = (subdivisions, round(scale, 12))
         if key == self._mesh_key:
             return
-        self.mesh = spheremap.disc_mesh(subdivisions=subdivisions, scale=scale)
-        self.mapper.SetInputData(disc_polydata(self.mesh))
+        self.mesh, polydata = cached_disc(*key)
+        self.mapper.SetInputData(polydata)
         self._mesh_key = key
 
     def render(self, size: int, background) -> None:

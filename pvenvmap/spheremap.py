@@ -29,6 +29,7 @@ array([[0.85355339, 0.5       ]])
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -39,6 +40,40 @@ from . import cube
 # colour of the singular direction instead of the background, so bilinear
 # lookups at grazing angles never blend in a colour that is not there.
 SKIRT_RADIUS = 1.08
+
+# Measured interpolation error of the disc mesh (degrees, worst case below
+# 150 degrees from the view axis) at 32 subdivisions; it falls as 1/n^2.
+ERROR_AT_32_DEGREES = 0.23
+
+
+def auto_subdivisions(face_size: int) -> int:
+    """Disc-mesh detail that keeps its interpolation error under half a face texel.
+
+    A face texel at the face centre spans ``2 / face_size`` radians; the
+    mesh errs by about ``ERROR_AT_32_DEGREES * (32 / n)**2`` degrees.  The
+    smallest ``n`` that keeps that under half a texel is returned: a finer
+    mesh costs triangles and shows nothing more.
+
+    Parameters
+    ----------
+    face_size : int
+        Face edge in pixels.
+
+    Returns
+    -------
+    int
+        At least 8.
+
+    Examples
+    --------
+    >>> from pvenvmap.spheremap import auto_subdivisions
+    >>> [auto_subdivisions(f) for f in (32, 64, 128, 256, 512)]
+    [12, 17, 23, 33, 46]
+    """
+    if face_size < 1:
+        raise ValueError(f"face_size must be positive, got {face_size!r}")
+    half_texel = math.degrees(1.0 / face_size)
+    return max(8, math.ceil(32.0 * math.sqrt(ERROR_AT_32_DEGREES / half_texel)))
 
 
 def reflect(incident, normals) -> np.ndarray:
@@ -226,7 +261,9 @@ def disc_mesh(*, subdivisions: int = 16, scale: float = 1.0, rings: int | None =
         ``tan(fov / 2)`` of the captured faces (:func:`pvenvmap.cube.fov_scale`);
         texture coordinates are compensated for it.
     rings : int, optional
-        Rings around the back face's centre; defaults to ``2 * subdivisions``.
+        Rings around the back face's centre; defaults to ``subdivisions``
+        (more rings change the error by under 0.01 degrees: it is set by
+        the ``4 * subdivisions`` sectors around the rim).
 
     Returns
     -------
@@ -237,7 +274,7 @@ def disc_mesh(*, subdivisions: int = 16, scale: float = 1.0, rings: int | None =
     if scale < 1.0:
         raise ValueError(f"scale must be >= 1 (a widened field of view), got {scale!r}")
     n = int(subdivisions)
-    rings = 2 * n if rings is None else int(rings)
+    rings = n if rings is None else int(rings)
     if rings < 1:
         raise ValueError(f"rings must be a positive integer, got {rings!r}")
 

@@ -11,6 +11,7 @@ from scipy import ndimage
 
 import pvenvmap  # noqa: F401
 from pvenvmap import metrics, reference, scenes, vtkutil
+from pvenvmap.diagnostics import ReflectionAccuracyWarning
 
 SIZE = 160
 
@@ -87,7 +88,8 @@ def test_concave_reflector_sees_itself_only_in_surface_mode():
     scenes.add_room(pl, half_size=10.0)
     # the inside of a hemisphere bowl faces the camera
     bowl = pv.Sphere(radius=1.5, start_phi=90, end_phi=180).rotate_x(90)
-    pl.add_mesh(bowl, dynamic_reflection=True)
+    with pytest.warns(ReflectionAccuracyWarning, match="concave"):
+        pl.add_mesh(bowl, dynamic_reflection=True)
     pl.camera_position = [(0, -5, 0.5), (0, 0, 0), (0, 0, 1)]
     composite, view = vtkutil.camera_matrices(pl.renderer)
     scene = reference.scene_from_plotter(pl)

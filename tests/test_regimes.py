@@ -61,11 +61,28 @@ def test_near_objects_err_by_parallax_and_are_warned_about():
     ],
 )
 def test_concave_reflectors_are_warned_about(mesh):
+    """The shape check runs as the reflector is added, and names that line."""
     pl = measure.new_plotter(120)
     scenes.add_room(pl, half_size=HALF)
+    with pytest.warns(ReflectionAccuracyWarning, match="concave") as record:
+        pl.add_mesh(mesh, dynamic_reflection=True)
+    assert record[0].filename == __file__
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", ReflectionAccuracyWarning)
+        pl.screenshot()  # said once, not again every frame
+    pl.close()
+
+
+def test_a_reflector_that_becomes_concave_is_warned_about_when_drawn():
+    pl = measure.new_plotter(120)
+    scenes.add_room(pl, half_size=HALF)
+    mesh = pv.Sphere(radius=1.0)
     pl.add_mesh(mesh, dynamic_reflection=True)
-    with pytest.warns(ReflectionAccuracyWarning, match="concave"):
-        pl.screenshot()
+    pl.screenshot()
+    mesh.copy_from(pv.ParametricTorus(ringradius=1.2, crosssectionradius=0.5))
+    with pytest.warns(ReflectionAccuracyWarning, match="concave") as record:
+        pl.render()
+    assert record[0].filename == __file__
     pl.close()
 
 
@@ -74,10 +91,10 @@ def concave_bowl_errors(method="spheremap"):
     pl = measure.new_plotter(160)
     scenes.add_room(pl, half_size=HALF)
     bowl = pv.Sphere(radius=1.5, start_phi=70, end_phi=180, theta_resolution=90, phi_resolution=90)
-    pl.add_mesh(bowl.rotate_x(80), dynamic_reflection={"resolution": 128, "method": method})
     pl.camera_position = [(0.6, -4.2, 1.6), (0, 0, 0), (0, 0, 1)]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ReflectionAccuracyWarning)
+        pl.add_mesh(bowl.rotate_x(80), dynamic_reflection={"resolution": 128, "method": method})
         image = pl.screenshot() / 255.0
     surface, _ = measure.error_against_truth(image, pl, mode="surface")
     centroid, _ = measure.error_against_truth(image, pl, mode="centroid")

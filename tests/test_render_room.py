@@ -163,13 +163,13 @@ def test_non_sphere_reflectors(make_mesh, tmp_path):
     pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
     pl.background_color = (0.0, 0.0, 0.0)
     scenes.add_room(pl, half_size=HALF)
-    reflector = pl.add_mesh(mesh, dynamic_reflection={"resolution": 128})
-    pl.camera_position = [(0.5, -3.5, 3.0), (0, 0, 0), (0, 0, 1)]
     if make_mesh == "file":
-        fraction, _ = match_fraction(pl, reflector)
+        reflector = pl.add_mesh(mesh, dynamic_reflection={"resolution": 128})
     else:  # a torus's inner side sees itself: pvenvmap says so
         with pytest.warns(ReflectionAccuracyWarning, match="concave"):
-            fraction, _ = match_fraction(pl, reflector)
+            reflector = pl.add_mesh(mesh, dynamic_reflection={"resolution": 128})
+    pl.camera_position = [(0.5, -3.5, 3.0), (0, 0, 0), (0, 0, 1)]
+    fraction, _ = match_fraction(pl, reflector)
     pl.close()
     assert fraction > 0.97
 

@@ -158,14 +158,20 @@ def test_readback_baseline_renders_the_same_reflection():
 
 
 def test_bench_and_chart_quick_runs_write_their_outputs(tmp_path):
-    frames = bench.frame_ratios(window=(160, 120), face=32, triangles=5_000, repeats=2)
-    for key in (
-        "update_over_six_faces",
-        "idle_over_plain",
-        "readback_over_gpu",
-        "reflectors_2_over_1",
-    ):
-        assert np.isfinite(frames[key]) and frames[key] > 0
+    frames = bench.frame_ratios(window=(160, 120), face=32, triangles=5_000, repeats=3)
+    for ratios in (frames, frames["cold"]):
+        for key in (
+            "update_over_six_faces",
+            "idle_over_plain",
+            "readback_over_gpu",
+            "reflectors_2_over_1",
+            "reflectors_4_over_1",
+        ):
+            assert np.isfinite(ratios[key])
+    # tiny faces make single ratios noisy; the medians still order as they must
+    ms = frames["ms"]
+    assert ms["plain"] < ms["live"] < ms["live_x4"]
+    assert ms["six_faces"] > 0
     points = chart.run(
         sizes=(32,), scenes=("far",), methods=("spheremap", "cubemap"), window=96, frames=1
     )

@@ -141,3 +141,40 @@ def test_bad_arguments_raise():
         spheremap.disc_mesh(scale=0.5)
     with pytest.raises(ValueError, match="outside the disc"):
         spheremap.spheremap_to_direction([[1.0, 1.0]])
+
+
+def sampled_lookup_error(mesh, scale):
+    """(angle from the view axis, lookup error) in degrees at points spread over every triangle."""
+    weights = (
+        np.array([[a, b, 6 - a - b] for a in range(7) for b in range(7 - a)], dtype=float) / 6.0
+    )
+    xy = np.einsum("sk,tkd->tsd", weights, mesh.points[mesh.triangles][:, :, :2]).reshape(-1, 2)
+    uv = np.einsum("sk,tkd->tsd", weights, mesh.tcoords[mesh.triangles]).reshape(-1, 2)
+    inside = np.linalg.norm(xy, axis=1) < 1.0 - 1e-9
+    exact = spheremap.spheremap_to_direction(0.5 * xy[inside] + 0.5)
+    looked_up = cube.atlas_to_direction(uv[inside], scale)
+    error = np.degrees(np.arccos(np.clip(np.sum(exact * looked_up, axis=1), -1.0, 1.0)))
+    return spheremap.reflection_angle_degrees(exact), error
+
+
+@pytest.mark.parametrize("face_size", [32, 64, 128, 256, 512])
+def test_auto_subdivisions_keep_the_mesh_error_under_half_a_face_texel(face_size):
+    scale = cube.fov_scale(face_size)
+    half_texel = np.degrees(1.0 / face_size)
+    n = spheremap.auto_subdivisions(face_size)
+    theta, error = sampled_lookup_error(spheremap.disc_mesh(subdivisions=n, scale=scale), scale)
+    assert error[theta < 150].max() <= half_texel
+    # and it is the coarse end of what does: a fifth fewer quads would not
+    coarser = spheremap.disc_mesh(subdivisions=int(0.8 * n), scale=scale)
+    theta, error = sampled_lookup_error(coarser, scale)
+    assert error[theta < 150].max() > half_texel
+
+
+def test_back_face_rings_beyond_the_default_add_nothing():
+    scale = cube.fov_scale(256)
+    default = spheremap.disc_mesh(subdivisions=24, scale=scale)
+    doubled = spheremap.disc_mesh(subdivisions=24, scale=scale, rings=48)
+    theta, error = sampled_lookup_error(default, scale)
+    theta2, error2 = sampled_lookup_error(doubled, scale)
+    assert len(doubled.triangles) > 1.3 * len(default.triangles)
+    assert error[theta < 170].max() < error2[theta2 < 170].max() + 0.05
