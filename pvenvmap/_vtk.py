@@ -19,7 +19,9 @@ from vtkmodules.vtkRenderingCore import (
 )
 from vtkmodules.vtkRenderingOpenGL2 import (
     vtkOpenGLFramebufferObject,
+    vtkOpenGLRenderUtilities,
     vtkOpenGLTexture,
+    vtkOpenGLVertexArrayObject,
     vtkTextureObject,
 )
 
@@ -36,7 +38,9 @@ __all__ = [
     "vtkImageData",
     "vtkLight",
     "vtkOpenGLFramebufferObject",
+    "vtkOpenGLRenderUtilities",
     "vtkOpenGLTexture",
+    "vtkOpenGLVertexArrayObject",
     "vtkPoints",
     "vtkPolyData",
     "vtkPolyDataMapper",

@@ -3,9 +3,10 @@
 Six ``vtkRenderer`` objects share the plotter's render window (and so its GL
 context and the actors' GPU buffers) without being added to it.  Each face is
 rendered into its own square framebuffer; once all are drawn they are
-blitted into their slots of the atlas, all on the GPU.  (A blit must wait for
-the face it copies to finish rendering; blitting each face as soon as it was
-drawn stalled the pipeline: 0.64 ms a face on llvmpipe at 64 px.)
+copied into their slots of the atlas by drawing quads, all on the GPU
+(:class:`pvenvmap.gl.QuadCopier`: on llvmpipe a blit waits for the faces to
+finish; blitting each face as soon as it was drawn cost 0.64 ms a face at
+64 px).
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ import numpy as np
 
 from . import _vtk as vtk
 from . import cube
-from .gl import RenderTarget, blit, saved_framebuffers
+from .gl import QuadCopier, RenderTarget, saved_framebuffers
 
 
 def _is_capturable(prop) -> bool:
@@ -126,6 +127,7 @@ class CubeCapture:
             self.renderers.append(ren)
         self.faces = [RenderTarget(render_window) for _ in cube.FACE_NAMES]
         self.atlas = RenderTarget(render_window, depth=False)
+        self.copier = QuadCopier(render_window)
         self.face_size = 0
         self.scale = 1.0
         self._props: list = []
@@ -197,7 +199,7 @@ class CubeCapture:
         angle = cube.view_angle_degrees(scale)
         centroid = np.asarray(centroid, dtype=float)
         indices = list(range(len(frames)) if faces is None else faces)
-        with saved_framebuffers(self._window) as state:
+        with saved_framebuffers(self._window):
             for i in indices:
                 frame = frames[i]
                 ren = self.place_face_camera(i, frame, centroid, angle, clip)
@@ -208,11 +210,9 @@ class CubeCapture:
                 self.faces_rendered += 1
             for i in indices:
                 column, row = i % cube.ATLAS_COLUMNS, i // cube.ATLAS_COLUMNS
-                blit(
-                    state,
+                self.copier.copy(
                     self.faces[i],
                     self.atlas,
-                    (0, 0, face_size, face_size),
                     (column * face_size, row * face_size, face_size, face_size),
                 )
 
@@ -238,3 +238,4 @@ class CubeCapture:
         for target in self.faces:
             target.release()
         self.atlas.release()
+        self.copier.release()

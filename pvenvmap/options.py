@@ -56,8 +56,10 @@ class ReflectionOptions:
         interpolation errs by at most about 0.23 degrees below 150 degrees
         from the view axis at 32, 0.9 at 16 (error falls as 1/n^2).
         ``"auto"`` picks the coarsest mesh whose error stays under half a
-        face texel (:func:`pvenvmap.spheremap.auto_subdivisions`: 17 for
-        64-px faces, 33 for 256, 46 for 512).
+        texel of the face or of the sphere map, whichever is coarser
+        (:func:`pvenvmap.spheremap.auto_subdivisions`: 17 for 64-px faces,
+        33 for 256, 46 for 512; 23 for 256-px faces shown through a 256-px
+        map).
     """
 
     method: str = "spheremap"
@@ -96,10 +98,10 @@ class ReflectionOptions:
                     f"got {type(getattr(self, name)).__name__}"
                 )
 
-    def subdivisions_for(self, face_size: int) -> int:
-        """Disc-mesh subdivisions for faces of ``face_size`` pixels."""
+    def subdivisions_for(self, face_size: int, map_size: int | None = None) -> int:
+        """Disc-mesh subdivisions for these face and sphere-map sizes (pixels)."""
         if self.subdivisions == "auto":
-            return auto_subdivisions(face_size)
+            return auto_subdivisions(face_size, map_size)
         return int(self.subdivisions)
 
     @property

@@ -75,8 +75,9 @@ class ReadbackReflection(DynamicReflection):
 
     def _finish_capture(self, face_size: int) -> None:
         _texture_from_rgb(self.cpu_atlas, self._cpu_pixels)
-        self.remap.set_mesh(self.options.subdivisions_for(face_size), self.capture.scale)
-        self.remap.render(self.map_size(face_size), self.renderer.GetBackground())
+        map_size = self.map_size(face_size)
+        self.remap.set_mesh(self.options.subdivisions_for(face_size, map_size), self.capture.scale)
+        self.remap.render(map_size, self.renderer.GetBackground())
         _texture_from_rgb(self.cpu_map, self.remap.target.read_rgb()[::-1])
         self._map_frame = self._pending_frame
         self.captures += 1

@@ -18,7 +18,7 @@ import numpy as np
 
 from . import cube, diagnostics, shaders, vtkutil
 from .capture import CubeCapture, clipping_range, scene_props, world_lights
-from .gl import RenderTarget, blit, saved_framebuffers
+from .gl import RenderTarget, saved_framebuffers
 from .options import ReflectionOptions
 from .proxies import ProxyCache
 from .remap import DiscRemap
@@ -281,11 +281,14 @@ class DynamicReflection:
         elif self.remap is None:
             atlas = self.capture.atlas
             self.map_target.ensure_size(*atlas.size)
-            with saved_framebuffers(self.window) as state:
-                blit(state, atlas, self.map_target, (0, 0, *atlas.size), (0, 0, *atlas.size))
+            with saved_framebuffers(self.window):
+                self.capture.copier.copy(atlas, self.map_target, (0, 0, *atlas.size))
         if self.remap is not None:
-            self.remap.set_mesh(self.options.subdivisions_for(face_size), self.capture.scale)
-            self.remap.render(self.map_size(face_size), self.renderer.GetBackground())
+            map_size = self.map_size(face_size)
+            self.remap.set_mesh(
+                self.options.subdivisions_for(face_size, map_size), self.capture.scale
+            )
+            self.remap.render(map_size, self.renderer.GetBackground())
         self._map_frame = self._pending_frame
         self.captures += 1
 

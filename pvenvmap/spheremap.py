@@ -46,18 +46,24 @@ SKIRT_RADIUS = 1.08
 ERROR_AT_32_DEGREES = 0.23
 
 
-def auto_subdivisions(face_size: int) -> int:
-    """Disc-mesh detail that keeps its interpolation error under half a face texel.
+def auto_subdivisions(face_size: int, map_size: int | None = None) -> int:
+    """Disc-mesh detail that keeps its interpolation error under half a texel.
 
-    A face texel at the face centre spans ``2 / face_size`` radians; the
-    mesh errs by about ``ERROR_AT_32_DEGREES * (32 / n)**2`` degrees.  The
-    smallest ``n`` that keeps that under half a texel is returned: a finer
-    mesh costs triangles and shows nothing more.
+    A face texel at the face centre spans ``2 / face_size`` radians and a
+    sphere-map texel at the map's centre ``4 / map_size`` (its radius is
+    ``map_size / 2`` texels and ``d theta / d rho = 2`` there); the coarser
+    of the two is what shows.  The mesh errs by about
+    ``ERROR_AT_32_DEGREES * (32 / n)**2`` degrees; the smallest ``n`` that
+    keeps that under half the shown texel is returned: a finer mesh costs
+    triangles and shows nothing more.
 
     Parameters
     ----------
     face_size : int
         Face edge in pixels.
+    map_size : int, optional
+        Sphere-map edge in pixels (default: twice the face, the finest it
+        is ever drawn at).
 
     Returns
     -------
@@ -69,9 +75,13 @@ def auto_subdivisions(face_size: int) -> int:
     >>> from pvenvmap.spheremap import auto_subdivisions
     >>> [auto_subdivisions(f) for f in (32, 64, 128, 256, 512)]
     [12, 17, 23, 33, 46]
+    >>> auto_subdivisions(256, map_size=256)  # a map half as fine as the faces
+    23
     """
-    if face_size < 1:
-        raise ValueError(f"face_size must be positive, got {face_size!r}")
+    if face_size < 1 or (map_size is not None and map_size < 1):
+        raise ValueError(f"sizes must be positive, got {face_size!r} and {map_size!r}")
+    if map_size is not None:
+        face_size = min(face_size, map_size // 2 or 1)
     half_texel = math.degrees(1.0 / face_size)
     return max(8, math.ceil(32.0 * math.sqrt(ERROR_AT_32_DEGREES / half_texel)))
 

@@ -178,3 +178,14 @@ def test_back_face_rings_beyond_the_default_add_nothing():
     theta2, error2 = sampled_lookup_error(doubled, scale)
     assert len(doubled.triangles) > 1.3 * len(default.triangles)
     assert error[theta < 170].max() < error2[theta2 < 170].max() + 0.05
+
+
+@pytest.mark.parametrize(("face_size", "map_size"), [(256, 256), (512, 256), (128, 64)])
+def test_auto_subdivisions_follow_a_coarser_sphere_map(face_size, map_size):
+    scale = cube.fov_scale(face_size)
+    # half a texel of whichever is coarser: face (2 / face rad) or map (4 / map rad)
+    half_texel = np.degrees(max(1.0 / face_size, 2.0 / map_size))
+    n = spheremap.auto_subdivisions(face_size, map_size)
+    assert n < spheremap.auto_subdivisions(face_size)
+    theta, error = sampled_lookup_error(spheremap.disc_mesh(subdivisions=n, scale=scale), scale)
+    assert error[theta < 150].max() <= half_texel
