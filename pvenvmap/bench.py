@@ -72,16 +72,16 @@ def _frame(pl) -> float:
 
 
 def _six_bare_faces(pl) -> float:
-    """Six face renders into their framebuffers: no blits, no remap, no checks."""
-    from .gl import saved_framebuffers
+    """Six face renders into their atlas slots: no remap, no checks, no bookkeeping."""
+    from .gl import saved_framebuffers, virtual_window
 
-    reflection = next(iter(pl.reflections))
+    capture = next(iter(pl.reflections)).capture
     window = pl.render_window
     window.MakeCurrent()
     start = time.perf_counter()
-    with saved_framebuffers(window):
-        for target, ren in zip(reflection.capture.faces, reflection.capture.renderers, strict=True):
-            target.bind_for_drawing()
+    with saved_framebuffers(window), virtual_window(window, *capture.atlas.size):
+        capture.atlas.bind_for_drawing()
+        for ren in capture.renderers:  # viewports and cameras as the last capture left them
             ren.Render()
     window.WaitForCompletion()
     return time.perf_counter() - start

@@ -1,12 +1,13 @@
 """Stage 1: render the scene into six cube faces packed in a 2x3 atlas.
 
 Six ``vtkRenderer`` objects share the plotter's render window (and so its GL
-context and the actors' GPU buffers) without being added to it.  Each face is
-rendered into its own square framebuffer; once all are drawn they are
-copied into their slots of the atlas by drawing quads, all on the GPU
-(:class:`pvenvmap.gl.QuadCopier`: on llvmpipe a blit waits for the faces to
-finish; blitting each face as soon as it was drawn cost 0.64 ms a face at
-64 px).
+context and the actors' GPU buffers) without being added to it.  Each renders
+straight into its slot of the atlas framebuffer, its viewport set to the slot
+(:func:`pvenvmap.gl.virtual_window` lets a viewport reach past the window's
+own size), so the faces are packed with no copy at all.  Rendering each face
+into its own framebuffer and copying it into the atlas cost 10-20% more than
+the six face renders on llvmpipe, which must finish a face before it can
+copy it.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import numpy as np
 
 from . import _vtk as vtk
 from . import cube
-from .gl import QuadCopier, RenderTarget, saved_framebuffers
+from .gl import RenderTarget, saved_framebuffers, virtual_window
 
 
 def _is_capturable(prop) -> bool:
@@ -125,9 +126,7 @@ class CubeCapture:
             ren.AutomaticLightCreationOff()
             ren.SetUseDepthPeeling(False)
             self.renderers.append(ren)
-        self.faces = [RenderTarget(render_window) for _ in cube.FACE_NAMES]
-        self.atlas = RenderTarget(render_window, depth=False)
-        self.copier = QuadCopier(render_window)
+        self.atlas = RenderTarget(render_window)  # with depth: faces render into it
         self.face_size = 0
         self.scale = 1.0
         self._props: list = []
@@ -173,7 +172,7 @@ class CubeCapture:
         frames : tuple of FaceFrame
             World-space face orientations (:func:`pvenvmap.cube.face_frames`).
         face_size : int
-            Face edge in pixels; at most the window's smaller side.
+            Face edge in pixels (any size: not limited by the window).
         scale : float
             ``tan(fov / 2)`` of each face (:func:`pvenvmap.cube.fov_scale`).
         clip : (2,) float
@@ -185,42 +184,38 @@ class CubeCapture:
             back) before it renders, so that other reflectors in view can
             orient their own lookups to the face camera.
         """
-        width, height = self._window.GetSize()
-        if face_size > min(width, height):
-            raise ValueError(
-                f"face size {face_size} exceeds the render window's smaller side "
-                f"({min(width, height)} px)"
-            )
         self._sync(props, lights, background)
-        for target in self.faces:
-            target.ensure_size(face_size, face_size)
-        self.atlas.ensure_size(cube.ATLAS_COLUMNS * face_size, cube.ATLAS_ROWS * face_size)
+        width, height = cube.ATLAS_COLUMNS * face_size, cube.ATLAS_ROWS * face_size
+        self.atlas.ensure_size(width, height)
         self.face_size, self.scale = face_size, scale
         angle = cube.view_angle_degrees(scale)
         centroid = np.asarray(centroid, dtype=float)
         indices = list(range(len(frames)) if faces is None else faces)
-        with saved_framebuffers(self._window):
+        with saved_framebuffers(self._window), virtual_window(self._window, width, height):
+            self.atlas.bind_for_drawing()
             for i in indices:
                 frame = frames[i]
-                ren = self.place_face_camera(i, frame, centroid, angle, clip)
+                column, row = i % cube.ATLAS_COLUMNS, i // cube.ATLAS_COLUMNS
+                ren = self.place_face_camera(
+                    i, frame, centroid, angle, clip, origin=(column * face_size, row * face_size)
+                )
                 if before_face is not None:
                     before_face(np.column_stack([frame.right, frame.up, -frame.forward]))
-                self.faces[i].bind_for_drawing()
                 ren.Render()
                 self.faces_rendered += 1
-            for i in indices:
-                column, row = i % cube.ATLAS_COLUMNS, i // cube.ATLAS_COLUMNS
-                self.copier.copy(
-                    self.faces[i],
-                    self.atlas,
-                    (column * face_size, row * face_size, face_size, face_size),
-                )
 
-    def place_face_camera(self, index: int, frame, centroid, angle: float, clip):
-        """Aim face renderer ``index`` along ``frame``; return the renderer."""
+    def place_face_camera(self, index: int, frame, centroid, angle: float, clip, *, origin=(0, 0)):
+        """Aim face renderer ``index`` along ``frame``; return the renderer.
+
+        Its viewport is the ``face_size`` square at pixel ``origin`` of the
+        framebuffer being drawn (inside :func:`pvenvmap.gl.virtual_window`).
+        """
         width, height = self._window.GetSize()
+        x, y = origin
         ren = self.renderers[index]
-        ren.SetViewport(0.0, 0.0, self.face_size / width, self.face_size / height)
+        ren.SetViewport(
+            x / width, y / height, (x + self.face_size) / width, (y + self.face_size) / height
+        )
         camera = ren.GetActiveCamera()
         camera.SetPosition(*centroid)
         camera.SetFocalPoint(*(np.asarray(centroid) + frame.forward))
@@ -235,7 +230,4 @@ class CubeCapture:
             ren.RemoveAllViewProps()
             ren.RemoveAllLights()
         self._props = []
-        for target in self.faces:
-            target.release()
         self.atlas.release()
-        self.copier.release()

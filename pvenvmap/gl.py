@@ -101,6 +101,35 @@ class RenderTarget:
 
 
 @contextlib.contextmanager
+def virtual_window(render_window, width: int, height: int):
+    """Let renderers sharing ``render_window`` draw into a framebuffer of any size.
+
+    VTK clamps a renderer's viewport to the window (to its current tile), so
+    a renderer cannot address pixels past the window's own size.  The
+    window's tile scale is raised until ``width`` x ``height`` fits (and its
+    tile viewport reset to the whole window, as during a tiled screenshot it
+    is not); both are restored on exit.
+
+    Yields
+    ------
+    tuple of int
+        The virtual window size that renderer viewports are fractions of.
+    """
+    actual = render_window.GetActualSize()
+    scale = render_window.GetTileScale()
+    viewport = render_window.GetTileViewport()
+    render_window.SetTileScale(
+        max(1, -(-int(width) // max(actual[0], 1))), max(1, -(-int(height) // max(actual[1], 1)))
+    )
+    render_window.SetTileViewport(0.0, 0.0, 1.0, 1.0)
+    try:
+        yield tuple(render_window.GetSize())
+    finally:
+        render_window.SetTileScale(*scale)
+        render_window.SetTileViewport(*viewport)
+
+
+@contextlib.contextmanager
 def saved_framebuffers(render_window):
     """Save and restore the draw and read framebuffer bindings."""
     state = render_window.GetState()

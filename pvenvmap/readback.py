@@ -15,7 +15,7 @@ from vtkmodules.util.numpy_support import numpy_to_vtk
 from . import _vtk as vtk
 from . import cube, shaders
 from .capture import clipping_range
-from .gl import saved_framebuffers
+from .gl import RenderTarget, saved_framebuffers, virtual_window
 from .reflector import DynamicReflection
 
 
@@ -42,6 +42,7 @@ class ReadbackReflection(DynamicReflection):
         self.cpu_map.InterpolateOn()
         self.cpu_map.EdgeClampOn()
         self.remap.actor.SetTexture(self.cpu_atlas)
+        self.face_target = RenderTarget(self.window)
         actor.GetProperty().RemoveTexture(shaders.TEXTURE_NAME)
         actor.GetProperty().SetTexture(shaders.TEXTURE_NAME, self.cpu_map)
 
@@ -51,8 +52,7 @@ class ReadbackReflection(DynamicReflection):
         frames = self._frames()
         capture = self.capture
         capture._sync(props, lights, self.renderer.GetBackground())
-        for target in capture.faces:
-            target.ensure_size(face_size, face_size)
+        self.face_target.ensure_size(face_size, face_size)
         capture.face_size, capture.scale = face_size, scale
         atlas = getattr(self, "_cpu_pixels", None)
         if atlas is None or atlas.shape[0] != 2 * face_size:
@@ -60,11 +60,11 @@ class ReadbackReflection(DynamicReflection):
         clip = clipping_range(centroid, [p.GetBounds() for p in props], scale=scale)
         angle = cube.view_angle_degrees(scale)
         for i in faces:
-            ren = capture.place_face_camera(i, frames[i], centroid, angle, clip)
-            with saved_framebuffers(self.window):
-                capture.faces[i].bind_for_drawing()
+            with saved_framebuffers(self.window), virtual_window(self.window, face_size, face_size):
+                ren = capture.place_face_camera(i, frames[i], centroid, angle, clip)
+                self.face_target.bind_for_drawing()
                 ren.Render()
-            face = capture.faces[i].read_rgb()[::-1]
+            face = self.face_target.read_rgb()[::-1]
             row, column = i // 3, i % 3
             atlas[
                 row * face_size : (row + 1) * face_size,
@@ -81,3 +81,8 @@ class ReadbackReflection(DynamicReflection):
         _texture_from_rgb(self.cpu_map, self.remap.target.read_rgb()[::-1])
         self._map_frame = self._pending_frame
         self.captures += 1
+
+    def release(self) -> None:
+        """Also free the face framebuffer the baseline reads back from."""
+        super().release()
+        self.face_target.release()

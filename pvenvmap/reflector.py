@@ -18,7 +18,7 @@ import numpy as np
 
 from . import cube, diagnostics, shaders, vtkutil
 from .capture import CubeCapture, clipping_range, scene_props, world_lights
-from .gl import RenderTarget, saved_framebuffers
+from .gl import QuadCopier, RenderTarget, saved_framebuffers
 from .options import ReflectionOptions
 from .proxies import ProxyCache
 from .remap import DiscRemap
@@ -85,6 +85,7 @@ class DynamicReflection:
             # when a capture completes, keeps a time-sliced update from
             # showing half old, half new faces.
             self.map_target = RenderTarget(self.window, depth=False)
+            self._copier = QuadCopier(self.window)
         self.static = StaticEnvironment(renderer, actor) if options.method == "pbr_static" else None
         self.captures = 0
         self.proxies = ProxyCache()
@@ -93,7 +94,6 @@ class DynamicReflection:
         self._requested = True
         self._map_frame = np.eye(3)
         self._pending_frame = np.eye(3)
-        self._warned_size = False
         self._warned: set[str] = set()
         self._radius_key = None
         self._checked_key = None
@@ -132,19 +132,9 @@ class DynamicReflection:
 
     def face_size(self) -> int:
         """Face edge in pixels for the next capture."""
-        limit = min(self.window.GetSize())
         if self.options.resolution == "auto":
-            wanted = auto_face_size(screen_diameter(self.renderer, self.centroid(), self._radius()))
-        else:
-            wanted = int(self.options.resolution)
-            if wanted > limit and not self._warned_size:
-                warnings.warn(
-                    f"dynamic_reflection resolution {wanted} exceeds the render window's "
-                    f"smaller side ({limit} px); faces are rendered at {limit} px",
-                    stacklevel=diagnostics.user_stacklevel(),
-                )
-                self._warned_size = True
-        return max(1, min(wanted, limit))
+            return auto_face_size(screen_diameter(self.renderer, self.centroid(), self._radius()))
+        return int(self.options.resolution)
 
     def map_size(self, face_size: int) -> int:
         """Sphere-map edge: twice the face size, but no more texels than show.
@@ -159,7 +149,7 @@ class DynamicReflection:
             if math.isfinite(diameter)
             else 2 * face_size
         )
-        return int(min(2 * face_size, shown, min(self.window.GetSize())))
+        return int(min(2 * face_size, shown))
 
     def _scene_key(self, props, lights, eye_to_world, face_size):
         scene = tuple((id(p), p.GetRedrawMTime(), p.GetVisibility()) for p in props)
@@ -282,7 +272,7 @@ class DynamicReflection:
             atlas = self.capture.atlas
             self.map_target.ensure_size(*atlas.size)
             with saved_framebuffers(self.window):
-                self.capture.copier.copy(atlas, self.map_target, (0, 0, *atlas.size))
+                self._copier.copy(atlas, self.map_target, (0, 0, *atlas.size))
         if self.remap is not None:
             map_size = self.map_size(face_size)
             self.remap.set_mesh(
@@ -316,6 +306,7 @@ class DynamicReflection:
             self.remap.release()
         elif self.static is None:
             self.map_target.release()
+            self._copier.release()
 
     # -- warnings ---------------------------------------------------------------------
     def check_scene(self, props) -> None:

@@ -9,7 +9,7 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 
 from . import _vtk as vtk
 from . import spheremap
-from .gl import RenderTarget, saved_framebuffers
+from .gl import RenderTarget, saved_framebuffers, virtual_window
 
 
 def disc_polydata(mesh: spheremap.DiscMesh) -> vtk.vtkPolyData:
@@ -88,17 +88,11 @@ class DiscRemap:
         self._mesh_key = key
 
     def render(self, size: int, background) -> None:
-        """Draw the sphere map at ``size`` x ``size`` pixels."""
-        width, height = self._window.GetSize()
-        if size > min(width, height):
-            raise ValueError(
-                f"sphere-map size {size} exceeds the render window's smaller side "
-                f"({min(width, height)} px)"
-            )
+        """Draw the sphere map at ``size`` x ``size`` pixels (any size)."""
         self.target.ensure_size(size, size)
         self.renderer.SetBackground(*background)
-        self.renderer.SetViewport(0.0, 0.0, size / width, size / height)
-        with saved_framebuffers(self._window):
+        with saved_framebuffers(self._window), virtual_window(self._window, size, size) as virtual:
+            self.renderer.SetViewport(0.0, 0.0, size / virtual[0], size / virtual[1])
             self.target.bind_for_drawing()
             self.renderer.Render()
 

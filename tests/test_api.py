@@ -139,12 +139,13 @@ def test_time_slicing_spreads_faces_over_frames(plotter):
     assert reflection.capture.faces_rendered == 6 and reflection.captures == 1
 
 
-def test_oversized_resolution_warns_and_clamps():
+def test_faces_larger_than_the_window_render_at_the_size_asked(recwarn):
     pl = pv.Plotter(off_screen=True, window_size=(100, 80))
     actor = pl.add_mesh(pv.Sphere(), dynamic_reflection={"resolution": 512})
-    with pytest.warns(UserWarning, match="resolution 512 exceeds"):
-        pl.screenshot()
-    assert pl.reflections[actor].capture.face_size == 80
+    pl.screenshot()
+    capture = pl.reflections[actor].capture
+    assert capture.face_size == 512 and capture.atlas.size == (1536, 1024)
+    assert not recwarn.list
     pl.close()
 
 

@@ -217,3 +217,28 @@ def test_reflector_never_shows_in_its_own_reflection():
     near_white = np.all(atlas > 200, axis=1)
     pl.close()
     assert near_white.mean() < 0.001
+
+
+@pytest.mark.parametrize("method", ["spheremap", "cubemap"])
+def test_faces_larger_than_the_window_show_the_predicted_walls(method):
+    pl, reflector = room_plotter(resolution=256, method=method)  # 256-px faces, 160-px window
+    pl.camera_position = CAMERAS[0]
+    fraction, _ = match_fraction(pl, reflector)
+    assert pl.reflections[reflector].capture.face_size == 256
+    pl.close()
+    assert fraction > 0.985
+
+
+@pytest.mark.parametrize("update", ["auto", "always"])
+def test_tiled_screenshot_shows_the_predicted_walls(update):
+    """``screenshot(scale=2)`` renders in tiles (VTK's tile viewport): the
+    capture, run inside each tile's render, must not be offset by it."""
+    pl, reflector = room_plotter(update=update)
+    pl.camera_position = CAMERAS[1]
+    frame(pl)
+    big = pl.screenshot(scale=2).astype(float)
+    assert big.shape[:2] == (2 * SIZE, 2 * SIZE)
+    small = big.reshape(SIZE, 2, SIZE, 2, 3).mean(axis=(1, 3))
+    fraction, _ = match_fraction(pl, reflector, image=small)
+    pl.close()
+    assert fraction > 0.97
