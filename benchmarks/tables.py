@@ -110,9 +110,14 @@ def bench_table(data) -> str:
         ),
         ("first_frame_ratio", "first reflective frame / first plain frame", "<= 1.5"),
     ]
-    lines = ["| ratio | what | measured | target |", "| --- | --- | --- | --- |"]
+    cold = data.get("cold", {})
+    lines = [
+        "| ratio | what | measured | cold | target |",
+        "| --- | --- | --- | --- | --- |",
+    ]
     for key, what, target in rows:
-        lines.append(f"| `{key}` | {what} | {data[key]:.3f} | {target} |")
+        after_other = f"{cold[key]:.3f}" if key in cold else ""
+        lines.append(f"| `{key}` | {what} | {data[key]:.3f} | {after_other} | {target} |")
     ms = ", ".join(f"{k} {v:.1f}" for k, v in data["ms"].items())
     lines += [
         "",
