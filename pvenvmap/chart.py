@@ -118,6 +118,7 @@ def plot(points, path) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import NullFormatter
 
     scenes = list(dict.fromkeys(p.scene for p in points))
     methods = list(dict.fromkeys(p.method for p in points))
@@ -139,6 +140,8 @@ def plot(points, path) -> None:
         ax.axhline(floor, color="gray", lw=0.8, ls=":", label="best vs true mirror")
         ax.set_xscale("log")
         ax.set_yscale("log")
+        # a log axis spanning under a decade labels its minor ticks, which overlap
+        ax.xaxis.set_minor_formatter(NullFormatter())
         ax.set_title(scene)
         ax.set_xlabel("ms a live update adds to a frame")
         ax.set_ylabel("mean colour error vs ideal environment map")

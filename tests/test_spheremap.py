@@ -117,8 +117,8 @@ def interpolated_lookup_error(subdivisions, dirs, scale):
 def test_mesh_interpolation_error_shrinks_with_detail():
     """Linear interpolation over disc triangles samples close to the exact direction.
 
-    Measured (1500 random directions, 256-px faces): subdivisions 16 gives at
-    most 0.83 degrees below 150 degrees from the view axis, 32 gives 0.21.
+    Measured (points spread over every triangle, 256-px faces): subdivisions 16
+    gives at most 0.88 degrees below 150 degrees from the view axis, 32 gives 0.23.
     """
     rng = np.random.default_rng(0)
     dirs = rng.normal(size=(600, 3))
