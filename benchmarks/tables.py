@@ -111,13 +111,17 @@ def bench_table(data) -> str:
         ("first_frame_ratio", "first reflective frame / first plain frame", "<= 1.5"),
     ]
     cold = data.get("cold", {})
+    interval = data.get("ci95", {})
     lines = [
-        "| ratio | what | measured | cold | target |",
+        "| ratio | what | measured (95% CI of the median) | cold | target |",
         "| --- | --- | --- | --- | --- |",
     ]
     for key, what, target in rows:
         after_other = f"{cold[key]:.3f}" if key in cold else ""
-        lines.append(f"| `{key}` | {what} | {data[key]:.3f} | {after_other} | {target} |")
+        value = f"{data[key]:.3f}"
+        if key in interval:
+            value += f" ({interval[key][0]:.2f}-{interval[key][1]:.2f})"
+        lines.append(f"| `{key}` | {what} | {value} | {after_other} | {target} |")
     ms = ", ".join(f"{k} {v:.1f}" for k, v in data["ms"].items())
     lines += [
         "",

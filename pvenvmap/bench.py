@@ -150,16 +150,24 @@ def _medians_ms(samples: dict) -> dict:
 
 def _frame_ratio_values(samples: dict) -> dict:
     # Ratios within each round of the interleaved loop, then the median:
-    # drift in the machine's speed cancels within a round.
+    # drift in the machine's speed cancels within a round.  "ci95" is a
+    # bootstrap 95% interval of each median, to tell findings from noise.
     t = {name: np.asarray(v) for name, v in samples.items()}
     added = t["live"] - t["plain"]
-    return {
-        "update_over_six_faces": float(np.median(added / t["six_faces"])),
-        "idle_over_plain": float(np.median(t["idle"] / t["plain"])),
-        "readback_over_gpu": float(np.median((t["readback"] - t["plain"]) / added)),
-        "reflectors_2_over_1": float(np.median((t["live_x2"] - t["plain"]) / added)),
-        "reflectors_4_over_1": float(np.median((t["live_x4"] - t["plain"]) / added)),
+    per_round = {
+        "update_over_six_faces": added / t["six_faces"],
+        "idle_over_plain": t["idle"] / t["plain"],
+        "readback_over_gpu": (t["readback"] - t["plain"]) / added,
+        "reflectors_2_over_1": (t["live_x2"] - t["plain"]) / added,
+        "reflectors_4_over_1": (t["live_x4"] - t["plain"]) / added,
     }
+    rng = np.random.default_rng(0)
+    out: dict = {name: float(np.median(v)) for name, v in per_round.items()}
+    out["ci95"] = {}
+    for name, v in per_round.items():
+        resampled = np.median(rng.choice(v, size=(2000, len(v))), axis=1)
+        out["ci95"][name] = [float(q) for q in np.percentile(resampled, [2.5, 97.5])]
+    return out
 
 
 @quiet_accuracy_warnings()
@@ -268,10 +276,12 @@ def cold_start(*, repeats: int = 5) -> dict:
         samples["plain"].append(run(first.format("")))
         samples["reflective"].append(run(first.format(", dynamic_reflection=True")))
     med = {k: float(np.median(v)) for k, v in samples.items()}
+    t = {k: np.asarray(v) for k, v in samples.items()}
+    # paired within each repeat, like the frame ratios: drift cancels
     return {
         "seconds": med,
-        "import_seconds": med["pvenvmap"] - med["pyvista"],
-        "first_frame_ratio": med["reflective"] / med["plain"],
+        "import_seconds": float(np.median(t["pvenvmap"] - t["pyvista"])),
+        "first_frame_ratio": float(np.median(t["reflective"] / t["plain"])),
     }
 
 
@@ -321,7 +331,7 @@ def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
     else:
         frames = frame_ratios(window=window)
         proxies = proxy_ratios()
-        start = cold_start(repeats=9)
+        start = cold_start(repeats=15)
     results = {**frames, **{k: v for k, v in proxies.items() if k != "ms"}, **start}
     results["proxy_ms"] = proxies["ms"]
     out = Path(output_dir)
@@ -344,9 +354,11 @@ def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
     ):
         target = TARGETS.get(name)
         after_other = results["cold"].get(name)
+        interval = results["ci95"].get(name)
         print(
             f"{name:<24}{results[name]:>10.3f}{'' if target is None else f'<= {target}':>10}"
             f"{'' if after_other is None else f'{after_other:.3f}':>10}"
+            f"{'' if interval is None else f'  95% CI {interval[0]:.2f}-{interval[1]:.2f}'}"
         )
     print("cold: the frame right after another plotter's (see frame_ratios)")
     print("frame ms:", {k: round(v, 2) for k, v in frames["ms"].items()})
