@@ -5,9 +5,9 @@ context and the actors' GPU buffers) without being added to it.  Each renders
 straight into its slot of the atlas framebuffer, its viewport set to the slot
 (:func:`pvenvmap.gl.virtual_window` lets a viewport reach past the window's
 own size), so the faces are packed with no copy at all.  Rendering each face
-into its own framebuffer and copying it into the atlas cost 10-20% more than
-the six face renders on llvmpipe, which must finish a face before it can
-copy it.
+into its own framebuffer and copying it into the atlas cost 6-9 ms a frame at
+256 px with blits (llvmpipe must finish a face before it can copy it) and
+still 2-4 ms with drawn copies, against six face renders of about 50 ms.
 """
 
 from __future__ import annotations

@@ -15,7 +15,6 @@ import numpy as np
 
 from . import _vtk as vtk
 
-GL_READ_FRAMEBUFFER = 0x8CA8
 GL_DRAW_FRAMEBUFFER = 0x8CA9
 GL_SCISSOR_TEST = 0x0C11
 GL_DEPTH_TEST = 0x0B71
@@ -164,7 +163,9 @@ class QuadCopier:
     ``glBlitFramebuffer`` would do the same, but Mesa's llvmpipe turns a
     same-format blit into a CPU copy that first waits for every queued draw;
     drawn, the copy joins the queue and the CPU moves on.  Measured, paired,
-    six 256-px faces: 3.7-5.1 ms a frame saved of the 6-9 ms the blits cost.
+    when faces were still copied into the atlas (six 256-px faces): 3.7-5.1
+    ms a frame saved of the 6-9 ms the blits cost.  Faces now render in
+    place; this copies the atlas to the cube-map method's display texture.
 
     Parameters
     ----------
