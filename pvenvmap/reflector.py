@@ -95,6 +95,9 @@ class DynamicReflection:
         self._map_frame = np.eye(3)
         self._pending_frame = np.eye(3)
         self._warned: set[str] = set()
+        self._drawn_key = None
+        self._props_state: tuple = ()
+        self._drawn: tuple = ([], (1e-3, 1.0))
         self._radius_key = None
         self._checked_key = None
         self._others: list = []
@@ -207,6 +210,7 @@ class DynamicReflection:
         face_size = self.face_size()
         lights = world_lights(self.renderer)  # once a frame: the key and the capture share it
         key = self._scene_key(props, lights, eye_to_world, face_size)
+        self._props_state = key[0]
         if not self._pending_faces and self._wants_capture(key):
             if key != self._checked_key:  # "always" recaptures; the checks need not repeat
                 self._checked_key = key
@@ -250,7 +254,7 @@ class DynamicReflection:
             faces = list(range(6))  # a new atlas size invalidates every face
             self._pending_faces = []
         centroid = self.centroid()
-        drawn = self.proxies.select(props, centroid, face_size) if self.options.decimate else props
+        drawn, clip = self._drawn_and_clip(props, centroid, face_size, scale)
         self.capture.capture(
             props=drawn,
             lights=lights,
@@ -259,10 +263,23 @@ class DynamicReflection:
             frames=self._frames(),
             face_size=face_size,
             scale=scale,
-            clip=clipping_range(centroid, [p.GetBounds() for p in props], scale=scale),
+            clip=clip,
             faces=faces,
             before_face=self._before_face if self._others else None,
         )
+
+    def _drawn_and_clip(self, props, centroid, face_size: int, scale: float):
+        """What the faces draw (proxies) and their clipping range, reused while
+        the props, the centroid and the face size stay as they were (a camera
+        orbit recaptures every frame with an unchanged scene)."""
+        key = (self._props_state, tuple(centroid), face_size, scale)
+        if key != self._drawn_key:
+            drawn = (
+                self.proxies.select(props, centroid, face_size) if self.options.decimate else props
+            )
+            clip = clipping_range(centroid, [p.GetBounds() for p in props], scale=scale)
+            self._drawn_key, self._drawn = key, (drawn, clip)
+        return self._drawn
 
     def _finish_capture(self, face_size: int) -> None:
         if self.static is not None:

@@ -125,6 +125,19 @@ def test_heavy_actors_are_proxied_and_specks_skipped():
     heavy.Modified()
     frame(pl)
     assert reflection.proxies.built == 2  # rebuilt when the data changed
+    heavy_actor.SetPosition(0.0, 1.5, 0.0)
+    frame(pl)
+    proxy = next(
+        ren_prop
+        for ren_prop in (
+            reflection.capture.renderers[0].GetViewProps().GetItemAsObject(i)
+            for i in range(reflection.capture.renderers[0].GetViewProps().GetNumberOfItems())
+        )
+        if ren_prop.GetProperty() is heavy_actor.GetProperty()
+    )
+    moved = np.array([[proxy.GetMatrix().GetElement(i, j) for j in range(4)] for i in range(4)])
+    assert np.allclose(moved[:3, 3], (0.0, 1.5, 0.0))  # the proxy follows the actor's transform
+    assert reflection.proxies.built == 2
     pl.close()
 
 
