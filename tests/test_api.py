@@ -184,3 +184,28 @@ def test_an_error_while_rendering_disables_the_reflection_instead_of_aborting(mo
     assert actor.GetShaderProperty().GetNumberOfShaderReplacements() == 0
     assert image.shape == (100, 100, 3)
     pl.close()
+
+
+def test_reflectors_in_two_subplots_each_capture_their_own_renderer():
+    from pvenvmap import scenes
+
+    from .test_render_room import HALF, SIZE, match_fraction
+
+    pl = pv.Plotter(off_screen=True, shape=(1, 2), window_size=(2 * SIZE, SIZE))
+    pl.background_color = (0.0, 0.0, 0.0)
+    actors = []
+    for column, method in enumerate(("spheremap", "cubemap")):
+        pl.subplot(0, column)
+        scenes.add_room(pl, half_size=HALF)
+        sphere = pv.Sphere(radius=1.0, theta_resolution=90, phi_resolution=90)
+        # faces larger than the subplot and than the window's height
+        actors.append(pl.add_mesh(sphere, dynamic_reflection={"resolution": 256, "method": method}))
+        pl.camera_position = [(0.5, -3.5, 3.0), (0, 0, 0), (0, 0, 1)]
+    image = pl.screenshot()
+    assert [pl.reflections[a].captures for a in actors] == [1, 1]
+    for column, actor in enumerate(actors):
+        pl.subplot(0, column)
+        half = image[:, column * SIZE : (column + 1) * SIZE]
+        fraction, _ = match_fraction(pl, actor, image=half)
+        assert fraction > 0.985
+    pl.close()
