@@ -34,7 +34,8 @@ class ReflectionOptions:
     resolution : int or "auto", default: "auto"
         Cube-face edge in pixels.  ``"auto"`` follows the reflector's size on
         screen (half its diameter in pixels, as a power of two from 32 to
-        512).  Never more than the render window's smaller side.
+        512).  Any size renders, larger than the window too (memory is the
+        limit: 1024-px faces take a 3072x2048 colour and depth atlas).
     update : str, default: "auto"
         ``"auto"``: recapture only when something the reflection shows has
         changed; ``"always"``: every frame; ``"once"``: first frame only;
