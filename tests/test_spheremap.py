@@ -12,6 +12,9 @@ from pvenvmap import cube, spheremap
 directions = st.lists(st.floats(-1, 1), min_size=3, max_size=3).filter(
     lambda v: np.linalg.norm(v) > 1e-3
 )
+# At the singular rim (straight away from the viewer) both formulas lose all
+# digits to cancellation; the identities are checked everywhere else.
+off_rim_directions = directions.filter(lambda v: v[2] / np.linalg.norm(v) >= -1 + 1e-6)
 
 
 def gl_sphere_map(r):
@@ -22,12 +25,10 @@ def gl_sphere_map(r):
 
 
 @settings(max_examples=200, deadline=None)
-@given(directions)
+@given(off_rim_directions)
 def test_spheremap_matches_gl_formula_and_half_angle_radius(d):
     d = np.asarray(d, float)
     unit = d / np.linalg.norm(d)
-    if unit[2] < -1 + 1e-6:
-        return  # at the singular rim both formulas lose all digits to cancellation
     st_ = spheremap.direction_to_spheremap(d[None])[0]
     assert np.allclose(st_, gl_sphere_map(d), atol=1e-12)
     theta = np.arctan2(np.linalg.norm(unit[:2]), unit[2])
@@ -35,12 +36,10 @@ def test_spheremap_matches_gl_formula_and_half_angle_radius(d):
 
 
 @settings(max_examples=200, deadline=None)
-@given(directions)
+@given(off_rim_directions)
 def test_spheremap_round_trip(d):
     d = np.asarray(d, float)
     unit = d / np.linalg.norm(d)
-    if unit[2] < -1 + 1e-6:
-        return
     back = spheremap.spheremap_to_direction(spheremap.direction_to_spheremap(d[None]))[0]
     assert np.allclose(back, unit, atol=1e-6)
 
