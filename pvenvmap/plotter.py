@@ -17,6 +17,7 @@ from typing import Any
 import pyvista as pv
 from pyvista.plotting.plotter import BasePlotter
 
+from . import diagnostics
 from .options import ReflectionOptions, parse_options
 from .reflector import DynamicReflection
 from .vtkutil import eye_to_world
@@ -137,7 +138,7 @@ class Reflections:
                 warnings.warn(
                     f"dynamic reflection disabled on an actor after an error: {error!r}",
                     RuntimeWarning,
-                    stacklevel=2,
+                    stacklevel=diagnostics.user_stacklevel(),
                 )
         if len(mine) > 1:
             # A capture turned the others' lookups to its face cameras; turn

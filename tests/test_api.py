@@ -178,8 +178,9 @@ def test_an_error_while_rendering_disables_the_reflection_instead_of_aborting(mo
         raise RuntimeError("capture failed")
 
     monkeypatch.setattr(pvenvmap.DynamicReflection, "on_render", broken)
-    with pytest.warns(RuntimeWarning, match="capture failed"):
+    with pytest.warns(RuntimeWarning, match="capture failed") as record:
         image = pl.screenshot()
+    assert record[0].filename == __file__  # names the user's line, not pyvista's
     assert actor not in pl.reflections
     assert actor.GetShaderProperty().GetNumberOfShaderReplacements() == 0
     assert image.shape == (100, 100, 3)
