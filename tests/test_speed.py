@@ -103,6 +103,12 @@ def test_auto_resolution_follows_size_on_screen():
     assert sizes[0] == 32 and sizes[0] < sizes[1] < sizes[2] <= 400
 
 
+def face_props(reflection) -> list:
+    """Every prop the first capture renderer holds."""
+    props = reflection.capture.renderers[0].GetViewProps()
+    return [props.GetItemAsObject(i) for i in range(props.GetNumberOfItems())]
+
+
 def test_heavy_actors_are_proxied_and_specks_skipped():
     pl = pv.Plotter(off_screen=True, window_size=(200, 200))
     heavy = pv.Sphere(radius=2.0, center=(6, 0, 0), theta_resolution=400, phi_resolution=400)
@@ -111,10 +117,7 @@ def test_heavy_actors_are_proxied_and_specks_skipped():
     actor = pl.add_mesh(pv.Sphere(), dynamic_reflection={"resolution": 64})
     frame(pl)
     reflection = pl.reflections[actor]
-    drawn = [
-        reflection.capture.renderers[0].GetViewProps().GetItemAsObject(i)
-        for i in range(reflection.capture.renderers[0].GetViewProps().GetNumberOfItems())
-    ]
+    drawn = face_props(reflection)
     assert heavy_actor not in drawn and speck not in drawn
     proxy = next(p for p in drawn if p.GetProperty() is heavy_actor.GetProperty())
     assert proxy.GetMapper().GetInput().GetNumberOfCells() < heavy.n_cells / 10
@@ -127,14 +130,7 @@ def test_heavy_actors_are_proxied_and_specks_skipped():
     assert reflection.proxies.built == 2  # rebuilt when the data changed
     heavy_actor.SetPosition(0.0, 1.5, 0.0)
     frame(pl)
-    proxy = next(
-        ren_prop
-        for ren_prop in (
-            reflection.capture.renderers[0].GetViewProps().GetItemAsObject(i)
-            for i in range(reflection.capture.renderers[0].GetViewProps().GetNumberOfItems())
-        )
-        if ren_prop.GetProperty() is heavy_actor.GetProperty()
-    )
+    proxy = next(p for p in face_props(reflection) if p.GetProperty() is heavy_actor.GetProperty())
     moved = np.array([[proxy.GetMatrix().GetElement(i, j) for j in range(4)] for i in range(4)])
     assert np.allclose(moved[:3, 3], (0.0, 1.5, 0.0))  # the proxy follows the actor's transform
     assert reflection.proxies.built == 2
