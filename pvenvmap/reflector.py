@@ -104,7 +104,7 @@ class DynamicReflection:
         self._radius_value = 0.0
         self._shape_checked_mtime = -1
         if self.static is None:
-            shaders.install(actor, options.method)
+            shaders.install(actor, options.method, lit=options.reflectivity < 1.0)
             prop = actor.GetProperty()
             prop.LightingOn()
             prop.SetTexture(shaders.TEXTURE_NAME, self.map_target.texture)

@@ -11,6 +11,27 @@ from . import _vtk as vtk
 from . import spheremap
 from .gl import RenderTarget, saved_framebuffers, virtual_window
 
+# The disc needs nothing of VTK's polydata shader (lighting, clipping planes,
+# picking, coincident-topology offsets): a program that only samples the
+# atlas draws the same pixels (tested) and, on llvmpipe, takes the pass in a
+# live frame from 4.95 to 4.45 ms at a 256-px map (benchmarks/disc_pass.py).  The disc's points are
+# already in clip coordinates (the orthographic camera maps [-1, 1] to the
+# target), so no matrix is applied.  ``tcoord`` and ``actortexture`` are the
+# names VTK's mapper gives the texture coordinates and the actor's texture.
+_DISC_VERTEX_SHADER = """//VTK::System::Dec
+in vec4 vertexMC;
+in vec2 tcoord;
+out vec2 atlasCoord;
+void main() { atlasCoord = tcoord; gl_Position = vec4(vertexMC.xy, 0.0, 1.0); }
+"""
+
+_DISC_FRAGMENT_SHADER = """//VTK::System::Dec
+//VTK::Output::Dec
+in vec2 atlasCoord;
+uniform sampler2D actortexture;
+void main() { gl_FragData[0] = vec4(texture(actortexture, atlasCoord).rgb, 1.0); }
+"""
+
 
 def disc_polydata(mesh: spheremap.DiscMesh) -> vtk.vtkPolyData:
     """A ``vtkPolyData`` of the disc mesh with its atlas texture coordinates."""
@@ -74,6 +95,14 @@ class DiscRemap:
         prop.LightingOff()
         prop.SetColor(1.0, 1.0, 1.0)
         self.actor.SetTexture(atlas.texture)
+        # The atlas is RGBA, so VTK would count the disc as translucent and
+        # draw it through order-independent translucency: extra framebuffers
+        # and a compositing pass, for the same pixels (measured equal).  In a
+        # live frame at a 256-px map on llvmpipe: 7.3 ms instead of 5.0.
+        self.actor.ForceOpaqueOn()
+        shader = self.actor.GetShaderProperty()
+        shader.SetVertexShaderCode(_DISC_VERTEX_SHADER)
+        shader.SetFragmentShaderCode(_DISC_FRAGMENT_SHADER)
         self.renderer.AddActor(self.actor)
         self._mesh_key = None
         self.mesh: spheremap.DiscMesh | None = None

@@ -18,8 +18,7 @@ TEXTURE_NAME = "pvenvmapTexture"
 
 # VTK declares ``uniform sampler2D pvenvmapTexture`` itself, because the
 # texture is set on the property under that name.
-_COMMON_UNIFORMS = ""
-
+#
 # Custom uniforms (declared by VTK from the shader property):
 #   pvenvmapEyeToMap (mat3), pvenvmapParallel (int),
 #   pvenvmapReflectivity (float), pvenvmapScale (float)
@@ -76,58 +75,78 @@ vec2 pvenvmapCubeMap(vec3 d)
 """
 
 
-def _mix(env_expression: str) -> str:
+def _shade(env_expression: str, lit: bool) -> str:
+    if not lit:
+        return f"""
+  gl_FragData[0] = vec4({env_expression}, opacity);
+"""
     return f"""
   vec3 pvenvmapEnv = {env_expression};
   gl_FragData[0].rgb = mix(gl_FragData[0].rgb, pvenvmapEnv, pvenvmapReflectivity);
 """
 
 
-def fragment_replacements(method: str) -> list[tuple[str, str, str]]:
+def fragment_replacements(method: str, *, lit: bool = False) -> list[tuple[str, str, str]]:
     """Shader replacements ``(stage, tag, code)`` for a reflection method.
 
     Parameters
     ----------
     method : {"spheremap", "spheremap_vertex", "cubemap"}
+    lit : bool, default: False
+        Whether the surface's own lighting shows through (``reflectivity``
+        below 1).  A pure mirror shows only its environment, so VTK's
+        lighting code is left out of its fragment shader altogether: on
+        llvmpipe the light kit's five lights cost a 640x480 frame with a
+        215-px reflector 10 ms, more than the texture lookup that replaces
+        them.
 
     Returns
     -------
     list of tuple of str
-        ``stage`` is ``"vertex"`` or ``"fragment"``; each tag keeps its own
-        VTK code in front of the added code.
+        ``stage`` is ``"vertex"`` or ``"fragment"``; ``code`` replaces the
+        tag, and begins with the tag wherever VTK's own code for it stays.
     """
     # VTK multiplies by a texture at //VTK::TCoord::Impl; the reflector's
     # texture is applied here instead, so that step is dropped.
     replacements = [("fragment", "//VTK::TCoord::Impl", "")]
+    # VTK's lighting stays only where it is mixed in; its normal stays
+    # either way (the property's lighting is on so that VTK computes it).
+    lighting = "//VTK::Light::Impl\n" if lit else ""
     if method == "spheremap":
         replacements += [
-            ("fragment", "//VTK::Light::Dec", _COMMON_UNIFORMS + _SPHEREMAP_LOOKUP),
+            ("fragment", "//VTK::Light::Dec", "//VTK::Light::Dec\n" + _SPHEREMAP_LOOKUP),
             (
                 "fragment",
                 "//VTK::Light::Impl",
-                _VIEW_AND_REFLECT
-                + _mix("texture(pvenvmapTexture, pvenvmapSphereMap(pvenvmapR)).rgb"),
+                lighting
+                + _VIEW_AND_REFLECT
+                + _shade("texture(pvenvmapTexture, pvenvmapSphereMap(pvenvmapR)).rgb", lit),
             ),
         ]
     elif method == "cubemap":
         replacements += [
-            ("fragment", "//VTK::Light::Dec", _COMMON_UNIFORMS + cube_lookup_glsl()),
+            ("fragment", "//VTK::Light::Dec", "//VTK::Light::Dec\n" + cube_lookup_glsl()),
             (
                 "fragment",
                 "//VTK::Light::Impl",
-                _VIEW_AND_REFLECT
-                + _mix("texture(pvenvmapTexture, pvenvmapCubeMap(pvenvmapR)).rgb"),
+                lighting
+                + _VIEW_AND_REFLECT
+                + _shade("texture(pvenvmapTexture, pvenvmapCubeMap(pvenvmapR)).rgb", lit),
             ),
         ]
     elif method == "spheremap_vertex":
         # The seed's per-vertex texgen: coordinates made per vertex and
         # interpolated, as GL_SPHERE_MAP texgen does.
         replacements += [
-            ("vertex", "//VTK::Normal::Dec", "out vec2 pvenvmapST;\n" + _SPHEREMAP_LOOKUP),
+            (
+                "vertex",
+                "//VTK::Normal::Dec",
+                "//VTK::Normal::Dec\nout vec2 pvenvmapST;\n" + _SPHEREMAP_LOOKUP,
+            ),
             (
                 "vertex",
                 "//VTK::Light::Impl",
-                """
+                """//VTK::Light::Impl
   {
     vec4 pvenvmapVC = MCVCMatrix * vertexMC;
     vec3 pvenvmapView = pvenvmapParallel == 1 ? vec3(0.0, 0.0, -1.0)
@@ -137,11 +156,11 @@ def fragment_replacements(method: str) -> list[tuple[str, str, str]]:
   }
 """,
             ),
-            ("fragment", "//VTK::Light::Dec", _COMMON_UNIFORMS + "in vec2 pvenvmapST;\n"),
+            ("fragment", "//VTK::Light::Dec", "//VTK::Light::Dec\nin vec2 pvenvmapST;\n"),
             (
                 "fragment",
                 "//VTK::Light::Impl",
-                _mix("texture(pvenvmapTexture, pvenvmapST).rgb"),
+                lighting + _shade("texture(pvenvmapTexture, pvenvmapST).rgb", lit),
             ),
         ]
     else:
@@ -149,16 +168,16 @@ def fragment_replacements(method: str) -> list[tuple[str, str, str]]:
     return replacements
 
 
-def install(actor, method: str) -> None:
-    """Install a method's shader replacements on ``actor``."""
+def install(actor, method: str, *, lit: bool = False) -> None:
+    """Install a method's shader replacements on ``actor`` (see :func:`fragment_replacements`)."""
     shader_property = actor.GetShaderProperty()
-    for stage, tag, code in fragment_replacements(method):
+    for stage, tag, code in fragment_replacements(method, lit=lit):
         add = (
             shader_property.AddVertexShaderReplacement
             if stage == "vertex"
             else shader_property.AddFragmentShaderReplacement
         )
-        add(tag, True, tag + "\n" + code if code else "", False)
+        add(tag, True, code, False)
 
 
 def uninstall(actor, method: str) -> None:

@@ -8,7 +8,7 @@ import pytest
 import pyvista as pv
 
 import pvenvmap
-from pvenvmap import cube, roomcheck, scenes, spheremap, vtkutil
+from pvenvmap import cube, roomcheck, scenes, shaders, spheremap, vtkutil
 from pvenvmap.diagnostics import ReflectionAccuracyWarning
 from pvenvmap.rays import ray_box_exit
 
@@ -204,6 +204,57 @@ def test_capture_faces_show_the_walls_their_directions_predict():
     shown = roomcheck.classify(smap.reshape(-1, 3)[inside][None], scenes.WALL_COLORS)
     assert np.mean(shown == wall) > 0.97
     pl.close()
+
+
+def test_disc_program_draws_what_vtks_polydata_shader_draws():
+    """The disc pass's minimal program changes the cost, not one pixel."""
+    pl, reflector = room_plotter(resolution=64)
+    pl.camera_position = CAMERAS[1]
+    frame(pl)
+    remap = pl.reflections[reflector].remap
+    size = remap.target.size[0]
+    minimal = remap.target.read_rgb()
+    shader = remap.actor.GetShaderProperty()
+    shader.SetVertexShaderCode(None)  # back to VTK's template
+    shader.SetFragmentShaderCode(None)
+    remap.render(size, pl.renderer.GetBackground())
+    vtk_default = remap.target.read_rgb()
+    pl.close()
+    assert minimal.std() > 20  # the walls, not a blank map
+    np.testing.assert_array_equal(minimal, vtk_default)
+
+
+@pytest.mark.parametrize("method", LIVE_METHODS)
+def test_a_pure_mirror_leaves_out_its_lighting_without_changing_a_pixel(method):
+    """At reflectivity 1 VTK's lighting is not in the shader at all; mixed in
+    with weight 0, as for a partial mirror, it would not have shown."""
+    pl, reflector = room_plotter(method=method)
+    pl.camera_position = CAMERAS[1]
+    unlit = frame(pl)
+    shaders.uninstall(reflector, method)
+    shaders.install(reflector, method, lit=True)
+    lit = frame(pl)
+    pl.close()
+    assert unlit.std() > 20
+    np.testing.assert_array_equal(unlit, lit)
+
+
+def test_partial_reflectivity_mixes_the_lit_surface_and_its_reflection():
+    images = {}
+    for reflectivity in (0.0, 0.5, 1.0):
+        pl, reflector = room_plotter(reflectivity=reflectivity)
+        reflector.prop.color = (0.9, 0.6, 0.2)
+        pl.camera_position = CAMERAS[1]
+        images[reflectivity] = frame(pl).astype(float)
+        pl.close()
+    from scipy import ndimage
+
+    differ = np.any(np.abs(images[0.0] - images[1.0]) > 40, axis=2)
+    assert differ.mean() > 0.05  # the lit surface and the mirror differ over the sphere
+    # away from the silhouette, where antialiasing blends in the walls behind
+    surface = ndimage.binary_erosion(differ, iterations=2)
+    expected = 0.5 * images[0.0] + 0.5 * images[1.0]
+    assert np.abs(images[0.5] - expected)[surface].max() <= 3
 
 
 def test_reflector_never_shows_in_its_own_reflection():
