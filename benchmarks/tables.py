@@ -96,6 +96,11 @@ def angular_table(data) -> str:
 def bench_table(data) -> str:
     rows = [
         ("update_over_six_faces", "live update's added cost / six bare face renders", "<= 1.1"),
+        (
+            "update_from_idle_over_six_faces",
+            "live update frame minus idle frame / six bare face renders",
+            "",
+        ),
         ("idle_over_plain", "frame where nothing changed / plain frame", "<= 1.05"),
         ("readback_over_gpu", "CPU-readback pipeline's added cost / GPU pipeline's", ""),
         ("reflectors_2_over_1", "2 live reflectors / 1 (added cost)", "linear: 2"),

@@ -7,6 +7,10 @@ so that drift in the machine's speed hits all of them alike.  Reported:
 - ``update_over_six_faces``: (live update frame - plain frame) / six bare
   face renders of the same size.  1.0 is the floor: a live reflection cannot
   cost less than its faces.
+- ``update_from_idle_over_six_faces``: (live update frame - idle frame) /
+  six bare faces: what updating adds to a frame that shows the same
+  reflection without updating it (stricter where a mirror is cheaper to draw
+  than the plain surface, as a pure mirror, whose lighting is skipped, is).
 - ``idle_over_plain``: a frame where nothing changed, over a plain frame.
 - ``readback_over_gpu``: added cost of the CPU-readback pipeline over the
   GPU pipeline's.
@@ -156,6 +160,7 @@ def _frame_ratio_values(samples: dict) -> dict:
     added = t["live"] - t["plain"]
     per_round = {
         "update_over_six_faces": added / t["six_faces"],
+        "update_from_idle_over_six_faces": (t["live"] - t["idle"]) / t["six_faces"],
         "idle_over_plain": t["idle"] / t["plain"],
         "readback_over_gpu": (t["readback"] - t["plain"]) / added,
         "reflectors_2_over_1": (t["live_x2"] - t["plain"]) / added,
@@ -342,6 +347,7 @@ def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
     print(f"{'measure':<24}{'value':>10}{'target':>10}{'cold':>10}")
     for name in (
         "update_over_six_faces",
+        "update_from_idle_over_six_faces",
         "idle_over_plain",
         "readback_over_gpu",
         "reflectors_2_over_1",

@@ -44,7 +44,8 @@ class ReflectionOptions:
         Time slicing: at most this many faces are re-rendered per frame, so a
         full update takes ``ceil(6 / faces_per_frame)`` frames.
     reflectivity : float, default: 1.0
-        1 is a perfect mirror; below 1 blends in the actor's own lit colour.
+        1 is a perfect mirror (the actor's own lighting is then left out of
+        its shader: it would not show); below 1 blends in its lit colour.
     seam_fix : bool, default: True
         Widen each face's field of view by one texel per side and compensate
         the texture coordinates (the seed's fix for seams between faces).

@@ -171,6 +171,7 @@ def test_bench_and_chart_quick_runs_write_their_outputs(tmp_path):
     for ratios in (frames, frames["cold"]):
         for key in (
             "update_over_six_faces",
+            "update_from_idle_over_six_faces",
             "idle_over_plain",
             "readback_over_gpu",
             "reflectors_2_over_1",
