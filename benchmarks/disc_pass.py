@@ -1,23 +1,19 @@
 """Cost of the stage-2 disc pass (and of one update) in a live frame, A/B across source trees.
 
-python benchmarks/disc_pass.py                 # this tree
-python benchmarks/disc_pass.py --compare DIR   # alternate with another checkout, paired
+python benchmarks/disc_pass.py                        # this checkout
+python benchmarks/ab.py benchmarks/disc_pass.py DIR   # against another, paired
 
 The disc pass is timed inside live frames of the benchmark scene (640x480,
 256-px faces), synchronised with ``WaitForCompletion`` on both sides; whole
-frames and six bare faces are timed as ``pvenvmap bench`` does.  With
-``--compare`` the two trees run in alternating subprocesses, several rounds
-each, so drift hits both alike.
+frames and six bare faces are timed as ``pvenvmap bench`` does.
 """
 
 from __future__ import annotations
 
 import json
 import os
-import subprocess
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
 
@@ -67,29 +63,5 @@ def measure(repeats: int = 15) -> dict:
     }
 
 
-def _run(tree: Path) -> dict:
-    env = {**os.environ, "PYTHONPATH": str(tree)}
-    out = subprocess.run(
-        [sys.executable, __file__, "--json"], capture_output=True, text=True, env=env, check=True
-    )
-    return json.loads(out.stdout.strip().splitlines()[-1])
-
-
-def compare(other: Path, rounds: int = 4) -> None:
-    here = Path(__file__).resolve().parents[1]
-    results: dict[str, list] = {"this": [], "other": []}
-    for _ in range(rounds):
-        results["this"].append(_run(here))
-        results["other"].append(_run(other))
-    for name, runs in results.items():
-        keys = runs[0].keys()
-        print(name, {k: round(float(np.median([r[k] for r in runs])), 2) for k in keys})
-
-
 if __name__ == "__main__":
-    if "--json" in sys.argv:
-        print(json.dumps(measure()))
-    elif "--compare" in sys.argv:
-        compare(Path(sys.argv[sys.argv.index("--compare") + 1]))
-    else:
-        print(json.dumps(measure(), indent=1))
+    print(json.dumps(measure(), indent=None if "--json" in sys.argv else 1))

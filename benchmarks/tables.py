@@ -103,7 +103,11 @@ def bench_table(data) -> str:
         ),
         ("idle_over_plain", "frame where nothing changed / plain frame", "<= 1.05"),
         ("readback_over_gpu", "CPU-readback pipeline's added cost / GPU pipeline's", ""),
-        ("reflectors_2_over_1", "2 live reflectors / 1 (added cost)", "linear: 2"),
+        (
+            "reflectors_2_over_1",
+            "2 live reflectors / 1 (added cost, each over as many plain spheres)",
+            "linear: 2",
+        ),
         ("reflectors_4_over_1", "4 live reflectors / 1 (added cost)", "linear: 4"),
         ("heavy_over_light", "6 faces at 128 px: 5M-triangle / 50k-triangle environment", "<= 2"),
         ("heavy_full_over_light", "the same without proxies (decimate=False)", ""),

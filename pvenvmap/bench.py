@@ -15,7 +15,7 @@ so that drift in the machine's speed hits all of them alike.  Reported:
 - ``readback_over_gpu``: added cost of the CPU-readback pipeline over the
   GPU pipeline's.
 - ``reflectors_2_over_1``, ``reflectors_4_over_1``: added cost of N live
-  reflectors over one.
+  reflectors (over a plain frame with the same N spheres) over one's.
 - ``heavy_over_light``: six-face capture of a 5M- over a 50k-triangle
   environment at 128 px (with proxies), and ``proxy_psnr_loss_db``.
 - ``import_seconds``, ``first_frame_ratio``: cold start.
@@ -106,6 +106,10 @@ def frame_ratios(
         "readback": (live, ReadbackReflection, 1),
         "live_x2": (live, None, 2),
         "live_x4": (live, None, 4),
+        # the same N spheres, not reflecting: what N reflectors add is measured
+        # against these, so that drawing N spheres is not counted as overhead
+        "plain_x2": (None, None, 2),
+        "plain_x4": (None, None, 4),
     }
     plotters = {}
     for name, (options, implementation, count) in variants.items():
@@ -163,8 +167,8 @@ def _frame_ratio_values(samples: dict) -> dict:
         "update_from_idle_over_six_faces": (t["live"] - t["idle"]) / t["six_faces"],
         "idle_over_plain": t["idle"] / t["plain"],
         "readback_over_gpu": (t["readback"] - t["plain"]) / added,
-        "reflectors_2_over_1": (t["live_x2"] - t["plain"]) / added,
-        "reflectors_4_over_1": (t["live_x4"] - t["plain"]) / added,
+        "reflectors_2_over_1": (t["live_x2"] - t["plain_x2"]) / added,
+        "reflectors_4_over_1": (t["live_x4"] - t["plain_x4"]) / added,
     }
     rng = np.random.default_rng(0)
     out: dict = {name: float(np.median(v)) for name, v in per_round.items()}

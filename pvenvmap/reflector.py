@@ -33,12 +33,30 @@ def auto_face_size(diameter_pixels: float) -> int:
 
     A mirror sphere shows its sphere map at 1:1, and the sphere map's centre
     needs half a face texel per screen pixel; half the diameter, as a power
-    of two within [32, 512], shows every texel the reflection can show.
+    of two within [32, 512], shows every texel the reflection can show.  An
+    infinite diameter (the camera inside the reflector's bounding sphere, as
+    close to a large mirror) gets the cap.
     """
-    if not math.isfinite(diameter_pixels) or diameter_pixels <= 0:
+    if math.isnan(diameter_pixels) or diameter_pixels <= 0:
         return AUTO_MIN_FACE
-    size = 2 ** math.ceil(math.log2(max(diameter_pixels / 2.0, 1.0)))
+    if math.isinf(diameter_pixels):
+        return AUTO_MAX_FACE
+    size = power_of_two_at_least(diameter_pixels / 2.0)
     return int(min(max(size, AUTO_MIN_FACE), AUTO_MAX_FACE))
+
+
+def power_of_two_at_least(x: float) -> int:
+    """The smallest power of two >= ``x`` (and >= 1), exactly.
+
+    ``2 ** ceil(log2(x))`` is not: ``log2`` rounds 32.000000000000004 to 5.
+
+    Examples
+    --------
+    >>> from pvenvmap.reflector import power_of_two_at_least
+    >>> [power_of_two_at_least(x) for x in (0.3, 32, 32.000000000000004, 100)]
+    [1, 32, 64, 128]
+    """
+    return 1 << (max(math.ceil(x), 1) - 1).bit_length()
 
 
 def screen_diameter(renderer, center, radius) -> float:
@@ -148,9 +166,7 @@ class DynamicReflection:
         """
         diameter = screen_diameter(self.renderer, self.centroid(), self._radius())
         shown = (
-            2 ** math.ceil(math.log2(max(diameter, 64.0)))
-            if math.isfinite(diameter)
-            else 2 * face_size
+            power_of_two_at_least(max(diameter, 64.0)) if math.isfinite(diameter) else 2 * face_size
         )
         return int(min(2 * face_size, shown))
 

@@ -8,9 +8,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 import pyvista as pv
+from hypothesis import given
+from hypothesis import strategies as st
 
 from pvenvmap import bench, chart, proxies
 from pvenvmap.readback import ReadbackReflection
+from pvenvmap.reflector import auto_face_size
 
 from .test_render_room import CAMERAS, frame, room_plotter
 
@@ -101,6 +104,20 @@ def test_auto_resolution_follows_size_on_screen():
         sizes.append(reflection.capture.face_size)
     pl.close()
     assert sizes[0] == 32 and sizes[0] < sizes[1] < sizes[2] <= 400
+
+
+@given(st.floats(min_value=64.0, max_value=1024.0), st.floats(min_value=1.0, max_value=1.5))
+def test_auto_face_size_holds_what_shows_within_an_octave(diameter, zoom):
+    size = auto_face_size(diameter)
+    assert size & (size - 1) == 0  # a power of two: zooming changes it at few steps
+    assert diameter / 2 <= size < diameter
+    assert auto_face_size(diameter * zoom) >= size  # zooming in never coarsens it
+
+
+def test_auto_face_size_keeps_to_its_floor_and_cap():
+    assert auto_face_size(10.0) == 32 and auto_face_size(1e5) == 512
+    # the camera inside the bounding sphere: the reflector can fill the view
+    assert auto_face_size(float("inf")) == 512 and auto_face_size(float("nan")) == 32
 
 
 def face_props(reflection) -> list:
