@@ -11,6 +11,7 @@ import itertools
 import json
 import sys
 from pathlib import Path
+from statistics import median
 
 
 def chart_table(data) -> str:
@@ -18,8 +19,14 @@ def chart_table(data) -> str:
     scenes = list(dict.fromkeys(p["scene"] for p in points))
     methods = list(dict.fromkeys(p["method"] for p in points))
     lines = [
-        "Per scene and method at 256-px and 1024-px faces: ms added by a live update, PSNR (dB) "
-        "against the ideal environment map, and wrong pixels against the true mirror.",
+        "Per scene and method at 256-px and 1024-px faces: ms per frame with a live update, PSNR "
+        "(dB) against the ideal environment map, and wrong pixels against the true mirror.  "
+        "Plain frame (no reflection), median ms: "
+        + ", ".join(
+            f"{scene} {median([p['plain_ms'] for p in points if p['scene'] == scene]):.0f}"
+            for scene in scenes
+        )
+        + ".",
         "",
         "| scene | method | 256 px: ms / PSNR / wrong | 1024 px: ms / PSNR / wrong |",
         "| --- | --- | --- | --- |",
@@ -39,7 +46,7 @@ def chart_table(data) -> str:
                 cells.append(
                     "n/a"
                     if p is None
-                    else f"{p['added_ms']:.0f} / {p['psnr_centroid']:.1f} / "
+                    else f"{p['frame_ms']:.0f} / {p['psnr_centroid']:.1f} / "
                     f"{p['wrong_fraction']:.1%}"
                 )
             lines.append(f"| {scene} | {method} | {cells[0]} | {cells[1]} |")

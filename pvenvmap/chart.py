@@ -17,6 +17,8 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
+
 from . import measure
 from .options import METHODS
 from .scenes import CHART_SCENES, add_chart_scene
@@ -103,22 +105,25 @@ def angular_table(*, methods=METHODS, resolution=256, window=400) -> dict:
 
 
 def _xy(p):
-    return max(p.added_ms, 0.1), p.mean_error_centroid
+    return p.frame_ms, p.mean_error_centroid
 
 
 def plot(points, path) -> None:
-    """Error against update cost, one panel per scene, Pareto front marked.
+    """Error against frame time, one panel per scene, Pareto front marked.
 
-    x: milliseconds a live update adds to a frame (reflective minus plain,
-    interleaved).  y: mean colour error against what an ideal environment
-    map shows (the method's own error); the dotted line is the best error
-    against the true mirror, the floor no environment map gets under.
+    x: milliseconds of a frame with a live update (``update="always"``);
+    the dash-dotted line is the same scene's plain frame (no reflection,
+    timed interleaved with it).  Not the difference of the two: a perfect
+    mirror skips the surface's lighting, so where its update is cheap the
+    reflective frame costs less than the plain one.  y: mean colour error
+    against what an ideal environment map shows (the method's own error);
+    the dotted line is the best error against the true mirror, the floor no
+    environment map gets under.
     """
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.ticker import NullFormatter
 
     scenes = list(dict.fromkeys(p.scene for p in points))
     methods = list(dict.fromkeys(p.method for p in points))
@@ -138,12 +143,11 @@ def plot(points, path) -> None:
         ax.scatter(fx, fy, s=90, facecolors="none", edgecolors="k")
         floor = min(p.mean_error for p in mine)
         ax.axhline(floor, color="gray", lw=0.8, ls=":", label="best vs true mirror")
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        # a log axis spanning under a decade labels its minor ticks, which overlap
-        ax.xaxis.set_minor_formatter(NullFormatter())
+        plain = float(np.median([p.plain_ms for p in mine]))
+        ax.axvline(plain, color="gray", lw=0.8, ls="-.", label="plain frame")
+        ax.set_yscale("log")  # frame times span well under a decade: x stays linear
         ax.set_title(scene)
-        ax.set_xlabel("ms a live update adds to a frame")
+        ax.set_xlabel("ms per frame with a live update")
         ax.set_ylabel("mean colour error vs ideal environment map")
         ax.grid(True, which="both", alpha=0.3)
     axes[0][0].legend(fontsize=7)

@@ -41,7 +41,11 @@ class Measurement:
 
     @property
     def added_ms(self) -> float:
-        """Cost of the live update: reflective frame minus plain frame."""
+        """Reflective frame minus plain frame.
+
+        Negative where the update is cheaper than the lighting a perfect
+        mirror skips (the plain frame lights the same surface).
+        """
         return self.frame_ms - self.plain_ms
 
     def as_dict(self) -> dict:
@@ -94,8 +98,8 @@ def measure(
     """Frame time and error of one method at one face size on one scene.
 
     A plain plotter (the same scene, reflectors drawn as ordinary actors) is
-    rendered in alternation with the reflective one, so that ``frame_ms -
-    plain_ms`` is the cost of a live update measured under the same load.
+    rendered in alternation with the reflective one, so that ``frame_ms``
+    and ``plain_ms`` are measured under the same load.
 
     Parameters
     ----------

@@ -197,7 +197,8 @@ def test_bench_and_chart_quick_runs_write_their_outputs(tmp_path):
             assert np.isfinite(ratios[key])
     # tiny faces make single ratios noisy; the medians still order as they must
     ms = frames["ms"]
-    assert ms["plain"] < ms["live"] < ms["live_x4"]
+    assert ms["idle"] < ms["live"] < ms["live_x4"]
+    assert ms["plain_x4"] < ms["live_x4"]
     assert ms["six_faces"] > 0
     points = chart.run(
         sizes=(32,), scenes=("far",), methods=("spheremap", "cubemap"), window=96, frames=1
