@@ -14,9 +14,7 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import sys
-import time
 
 import numpy as np
 
@@ -24,31 +22,12 @@ DIAMETERS = (90, 150, 270, 400)
 
 
 def measure(repeats: int = 9) -> list[dict]:
-    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
-    import warnings
+    from disc_pass import live_plotter  # this folder's: scripts run from here
 
     from pvenvmap import bench
-    from pvenvmap.diagnostics import ReflectionAccuracyWarning
-    from pvenvmap.measure import new_plotter
 
-    warnings.simplefilter("ignore", ReflectionAccuracyWarning)
-    pl = new_plotter(1)
-    pl.window_size = [640, 480]
-    bench.environment(pl)
-    bench._reflector(pl, {"update": "always"})
-    reflection = next(iter(pl.reflections))
-    remap, window = reflection.remap, pl.render_window
-    disc: list[float] = []
-    render = remap.render
-
-    def timed_render(*args, **kwargs):
-        window.WaitForCompletion()
-        start = time.perf_counter()
-        render(*args, **kwargs)
-        window.WaitForCompletion()
-        disc.append(time.perf_counter() - start)
-
-    remap.render = timed_render
+    pl, reflection, disc = live_plotter({"update": "always"})
+    remap = reflection.remap
     direction = np.array([7.0, -6.0, 3.5]) / np.linalg.norm([7.0, -6.0, 3.5])
     radius = 1.2  # the reflector sphere's bounding radius about its centroid
     rows = []
@@ -71,7 +50,6 @@ def measure(repeats: int = 9) -> list[dict]:
                 "disc_ms": 1000 * float(np.median(disc)),
             }
         )
-    remap.render = render
     pl.close()
     return rows
 

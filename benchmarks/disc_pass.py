@@ -18,7 +18,13 @@ import time
 import numpy as np
 
 
-def measure(repeats: int = 15) -> dict:
+def live_plotter(options: dict):
+    """The benchmark scene with one live reflector whose disc passes are timed.
+
+    Returns the plotter, the reflection and the list each disc pass appends
+    its seconds to (synchronised on both sides: the faces before it are
+    finished, and so is the pass itself when the clock stops).
+    """
     os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
     import warnings
 
@@ -30,16 +36,13 @@ def measure(repeats: int = 15) -> dict:
     pl = new_plotter(1)
     pl.window_size = [640, 480]
     bench.environment(pl)
-    bench._reflector(pl, {"update": "always", "resolution": 256})
-    pl.screenshot()
+    bench._reflector(pl, options)
     reflection = next(iter(pl.reflections))
     remap, window = reflection.remap, pl.render_window
     disc: list[float] = []
     render = remap.render
 
     def timed_render(*args, **kwargs):
-        # synchronised on both sides: the faces before it are finished, and
-        # so is the pass itself when the clock stops
         window.WaitForCompletion()
         start = time.perf_counter()
         render(*args, **kwargs)
@@ -47,16 +50,24 @@ def measure(repeats: int = 15) -> dict:
         disc.append(time.perf_counter() - start)
 
     remap.render = timed_render
+    pl.screenshot()
+    return pl, reflection, disc
+
+
+def measure(repeats: int = 15) -> dict:
+    from pvenvmap import bench
+
+    pl, reflection, disc = live_plotter({"update": "always", "resolution": 256})
+    disc.clear()
     frame, six = [], []
     for _ in range(repeats):
         frame.append(bench._frame(pl))
         six.append(bench._six_bare_faces(pl))
-    remap.render = render
-    map_size = remap.target.size[0]
+    map_size = reflection.remap.target.size[0]
     pl.close()
     return {
         "map_size": map_size,
-        "triangles": len(remap.mesh.triangles),
+        "triangles": len(reflection.remap.mesh.triangles),
         "disc_ms": 1000 * float(np.median(disc)),
         "frame_ms": 1000 * float(np.median(frame)),
         "six_faces_ms": 1000 * float(np.median(six)),
