@@ -97,8 +97,8 @@ def fragment_replacements(method: str, *, lit: bool = False) -> list[tuple[str, 
         below 1).  A pure mirror shows only its environment, so VTK's
         lighting code is left out of its fragment shader altogether: on
         llvmpipe the light kit's five lights cost a 640x480 frame with a
-        215-px reflector 10 ms, more than the texture lookup that replaces
-        them.
+        215-px reflector 12 ms (140.4 against 127.9 ms, paired), computed
+        only to be replaced by the reflection.
 
     Returns
     -------
