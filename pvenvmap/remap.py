@@ -16,8 +16,9 @@ from .gl import RenderTarget, saved_framebuffers, virtual_window
 # atlas draws the same pixels (tested) and, on llvmpipe, takes the pass in a
 # live frame from 4.95 to 4.45 ms at a 256-px map (benchmarks/disc_pass.py).
 # The disc's points are already in clip coordinates (the orthographic camera
-# maps [-1, 1] to the target), so no matrix is applied.  ``tcoord`` and ``actortexture`` are the
-# names VTK's mapper gives the texture coordinates and the actor's texture.
+# maps [-1, 1] to the target), so no matrix is applied.  ``tcoord`` and
+# ``actortexture`` are the names VTK's mapper gives the texture coordinates
+# and the actor's texture.
 _DISC_VERTEX_SHADER = """//VTK::System::Dec
 in vec4 vertexMC;
 in vec2 tcoord;
