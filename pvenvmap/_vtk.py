@@ -10,6 +10,8 @@ from vtkmodules.vtkFiltersCore import vtkQuadricClustering
 from vtkmodules.vtkRenderingCore import (
     VTK_SCALAR_MODE_USE_CELL_DATA,
     VTK_SCALAR_MODE_USE_CELL_FIELD_DATA,
+    VTK_FLAT,
+    VTK_SURFACE,
     vtkActor,
     vtkLight,
     vtkPolyDataMapper,
@@ -29,7 +31,9 @@ mutable = reference
 
 __all__ = [
     "VTK_SCALAR_MODE_USE_CELL_DATA",
+    "VTK_FLAT",
     "VTK_SCALAR_MODE_USE_CELL_FIELD_DATA",
+    "VTK_SURFACE",
     "VTK_UNSIGNED_CHAR",
     "mutable",
     "vtkActor",

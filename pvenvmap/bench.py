@@ -64,7 +64,7 @@ def _reflector(pl, options, *, center=(0.0, 0.0, 0.0), implementation=None):
     if implementation is None:
         return pl.add_mesh(mesh, dynamic_reflection=options)
     actor = pl.add_mesh(mesh, smooth_shading=True)
-    pl.reflections.add(actor, options, implementation=implementation)
+    pl.reflections._add(actor, options, renderer=None, implementation=implementation)
     return actor
 
 

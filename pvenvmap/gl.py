@@ -19,6 +19,7 @@ GL_DRAW_FRAMEBUFFER = 0x8CA9
 GL_SCISSOR_TEST = 0x0C11
 GL_DEPTH_TEST = 0x0B71
 GL_BLEND = 0x0BE2
+GL_COLOR_BUFFER_BIT = 0x4000
 
 
 class RenderTarget:
@@ -68,6 +69,19 @@ class RenderTarget:
         self.texture.SetTextureObject(tobj)
         self.texture.Modified()
         return True
+
+    def clear(self, rgb) -> None:
+        """Fill the colour attachment with ``rgb`` (floats in [0, 1])."""
+        with saved_framebuffers(self._window) as state:
+            state.Push()
+            try:
+                state.vtkglDisable(GL_SCISSOR_TEST)
+                self.bind_for_drawing()
+                state.vtkglViewport(0, 0, *self.size)
+                state.vtkglClearColor(*(float(c) for c in rgb), 1.0)
+                state.vtkglClear(GL_COLOR_BUFFER_BIT)
+            finally:
+                state.Pop()
 
     def bind_for_drawing(self) -> None:
         """Make this the draw framebuffer (callers push/pop the bindings)."""

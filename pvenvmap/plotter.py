@@ -12,17 +12,23 @@ from __future__ import annotations
 import functools
 import inspect
 import warnings
+import weakref
 from typing import Any
 
 import pyvista as pv
 from pyvista.plotting.plotter import BasePlotter
+from pyvista.plotting.renderer import Renderer
 
 from . import diagnostics
 from .options import ReflectionOptions, parse_options
-from .reflector import DynamicReflection
-from .vtkutil import eye_to_world
+from .reflector import DynamicReflection, check_reflector
+from .vtkutil import eye_to_world, surface_cell_count
 
 _PATCH_MARK = "__pvenvmap_original__"
+
+# Every plotter's reflections, so that removing an actor through PyVista
+# releases its reflection at once rather than at the next render.
+_REGISTRIES: weakref.WeakSet = weakref.WeakSet()
 
 _PARAMETER_DOC = """\
         dynamic_reflection : bool | dict | pvenvmap.ReflectionOptions, default: False
@@ -62,33 +68,42 @@ class Reflections:
         self._plotter = plotter
         self._items: dict[int, DynamicReflection] = {}
         self._observers: dict[int, tuple[Any, int]] = {}
+        self._faults: dict[int, tuple[str, Any]] = {}
+        _REGISTRIES.add(self)
 
-    def add(
-        self, actor, options: Any = True, *, renderer=None, implementation=DynamicReflection
-    ) -> DynamicReflection:
+    def add(self, actor, options: Any = True, *, renderer=None) -> DynamicReflection:
         """Give ``actor`` a dynamic reflection.
 
         Parameters
         ----------
         actor : pyvista.Actor
-            An actor already in ``renderer``.
+            An actor already in ``renderer``, drawing one surface mesh.
         options : bool | dict | ReflectionOptions, default: True
         renderer : pyvista.Renderer, optional
             Defaults to the plotter's active renderer.
-        implementation : type, default: DynamicReflection
-            The class that does the work; the benchmark passes its
-            CPU-readback baseline here.
 
         Returns
         -------
         DynamicReflection
+
+        Raises
+        ------
+        TypeError, ValueError
+            Bad options, or an actor that cannot be a mirror (see
+            docs/reliability.md); the actor is then left as it was.
         """
+        return self._add(actor, options, renderer=renderer, implementation=DynamicReflection)
+
+    def _add(self, actor, options, *, renderer, implementation) -> DynamicReflection:
+        """:meth:`add` with the class that does the work (the benchmark passes
+        its CPU-readback baseline)."""
         parsed = parse_options(options)
         if parsed is None:
             raise ValueError("Reflections.add needs options that enable a reflection, got False")
         renderer = self._plotter.renderer if renderer is None else renderer
         if not renderer.HasViewProp(actor):
             raise ValueError("the actor must be added to the renderer before it can reflect")
+        self._prune()
         self.remove(actor)
         reflection = implementation(renderer, actor, parsed)
         self._items[id(actor)] = reflection
@@ -101,6 +116,7 @@ class Reflections:
     def remove(self, actor) -> None:
         """Stop reflecting on ``actor`` and release what it made."""
         reflection = self._items.pop(id(actor), None)
+        self._faults.pop(id(actor), None)
         if reflection is not None:
             reflection.release()
         self._drop_idle_observers()
@@ -114,6 +130,7 @@ class Reflections:
         for key, reflection in list(self._items.items()):
             if not reflection.renderer.HasViewProp(reflection.actor):
                 del self._items[key]
+                self._faults.pop(key, None)
                 reflection.release()
         self._drop_idle_observers()
 
@@ -127,25 +144,40 @@ class Reflections:
     def _on_render(self, renderer, _obj=None, _event=None) -> None:
         self._prune()
         mine = [r for r in self._items.values() if r.renderer is renderer]
-        for reflection in list(mine):
+        for reflection in mine:
+            reflection.prepare()
+        for reflection in mine:
+            key = id(reflection.actor)
             try:
                 reflection.on_render(mine)
-            except Exception as error:
-                # An exception escaping a VTK observer aborts the interpreter;
-                # drop this reflection instead and say why, loudly.
-                self.remove(reflection.actor)
-                mine.remove(reflection)
-                warnings.warn(
-                    f"dynamic reflection disabled on an actor after an error: {error!r}",
-                    RuntimeWarning,
-                    stacklevel=diagnostics.user_stacklevel(),
-                )
+            except Exception as error:  # noqa: BLE001 - reported, and retried
+                # An exception escaping a VTK observer aborts the interpreter.
+                # Say so once per cause, draw the last map, and try again on
+                # later frames: the cause (an emptied mesh, a removed light)
+                # may go away.
+                message = f"{type(error).__name__}: {error}"
+                if self._faults.get(key, (None,))[0] != message:
+                    warnings.warn(
+                        f"the dynamic reflection on {_actor_name(reflection.actor)} could not be "
+                        f"updated ({message}); it shows its last map and retries every frame",
+                        RuntimeWarning,
+                        stacklevel=diagnostics.user_stacklevel(),
+                    )
+                self._faults[key] = (message, error)
+            else:
+                self._faults.pop(key, None)
         if len(mine) > 1:
             # A capture turned the others' lookups to its face cameras; turn
             # them back to the main camera for the frame itself.
             view = eye_to_world(renderer)
             for reflection in mine:
                 reflection.face_view(view)
+
+    @property
+    def faults(self) -> dict:
+        """The reflections whose last update failed: ``{actor name: message}``."""
+        names = {id(r.actor): _actor_name(r.actor) for r in self._items.values()}
+        return {names[k]: message for k, (message, _) in self._faults.items() if k in names}
 
     def __getitem__(self, actor) -> DynamicReflection:
         self._prune()
@@ -196,6 +228,49 @@ def _patched_doc(doc: str | None) -> str | None:
     return doc + "\n" + _PARAMETER_DOC
 
 
+def _actor_name(actor) -> str:
+    name = getattr(actor, "name", None)
+    return f"actor {name!r}" if name else f"actor {actor.GetClassName()} at {hex(id(actor))}"
+
+
+def check_mesh(mesh) -> None:
+    """Refuse, before anything is added, a mesh that cannot be a mirror.
+
+    Parameters
+    ----------
+    mesh : Any
+        What was passed to ``add_mesh``.  Algorithms and other inputs that
+        only show their data once their pipeline runs are checked after
+        ``add_mesh`` instead.
+
+    Raises
+    ------
+    TypeError
+        A ``MultiBlock``.
+    ValueError
+        A data set with cells, none of them a surface (points, lines).
+    """
+    if isinstance(mesh, pv.MultiBlock) or (
+        hasattr(mesh, "IsA") and mesh.IsA("vtkCompositeDataSet")
+    ):
+        raise TypeError(
+            "dynamic_reflection needs a single mesh, not a MultiBlock: combine its blocks "
+            "first (mesh.combine().extract_surface())"
+        )
+    if hasattr(mesh, "IsA") and mesh.IsA("vtkDataSet"):
+        data = mesh
+    elif isinstance(mesh, (list, tuple)) or hasattr(mesh, "__array__"):
+        data = pv.wrap(mesh) if not isinstance(mesh, (list, tuple)) else None
+    else:
+        return
+    if data is not None and data.GetNumberOfCells() and surface_cell_count(data) == 0:
+        raise ValueError(
+            "dynamic_reflection needs a surface (polygons, triangle strips or 2D/3D cells); "
+            f"this {type(data).__name__} has {data.GetNumberOfCells()} cells, none of them a "
+            "surface (points or lines cannot mirror anything)"
+        )
+
+
 def enable() -> None:
     """Make ``add_mesh`` accept ``dynamic_reflection`` (idempotent)."""
     current = BasePlotter.add_mesh
@@ -206,12 +281,22 @@ def enable() -> None:
     @functools.wraps(original)
     def add_mesh(self, *args, dynamic_reflection: Any = False, **kwargs):
         options = parse_options(dynamic_reflection)
-        if options is not None and "smooth_shading" not in kwargs:
-            # A mirror needs interpolated normals; flat facets break the image.
+        if options is None:
+            return original(self, *args, **kwargs)
+        check_mesh(args[0] if args else kwargs.get("mesh"))
+        if "smooth_shading" not in kwargs and "split_sharp_edges" not in kwargs:
+            # A mirror needs interpolated normals (flat facets break the
+            # image), but averaged across a sharp edge they bend a flat
+            # face's reflection: split there.
             kwargs["smooth_shading"] = True
+            kwargs["split_sharp_edges"] = True
+        state = _PlotterState(self)
         actor = original(self, *args, **kwargs)
-        if options is not None:
+        try:
             self.reflections.add(actor, options, renderer=self.renderer)
+        except Exception:
+            state.restore(actor)
+            raise
         return actor
 
     add_mesh.__signature__ = _patched_signature(original)
@@ -219,12 +304,46 @@ def enable() -> None:
     setattr(add_mesh, _PATCH_MARK, original)
     BasePlotter.add_mesh = add_mesh
 
+    remove_actor = Renderer.remove_actor
+
+    @functools.wraps(remove_actor)
+    def remove_actor_and_reflection(self, *args, **kwargs):
+        removed = remove_actor(self, *args, **kwargs)
+        for registry in list(_REGISTRIES):
+            if registry._items:
+                registry._prune()
+        return removed
+
+    setattr(remove_actor_and_reflection, _PATCH_MARK, remove_actor)
+    Renderer.remove_actor = remove_actor_and_reflection
+
+
+class _PlotterState:
+    """What ``add_mesh`` changes besides adding the actor, to undo a refused one."""
+
+    def __init__(self, plotter) -> None:
+        self.plotter = plotter
+        self.renderer = plotter.renderer
+        self.camera_set = self.renderer.camera_set
+        self.camera = self.renderer.camera.copy()
+        self.bars = set(plotter.scalar_bars.keys())
+
+    def restore(self, actor) -> None:
+        self.renderer.remove_actor(actor, reset_camera=False, render=False)
+        for title in set(self.plotter.scalar_bars.keys()) - self.bars:
+            self.plotter.remove_scalar_bar(title, render=False)
+        self.renderer.camera = self.camera
+        self.renderer.camera_set = self.camera_set
+
 
 def disable() -> None:
     """Restore PyVista's own ``add_mesh``."""
     original = getattr(BasePlotter.add_mesh, _PATCH_MARK, None)
     if original is not None:
         BasePlotter.add_mesh = original
+    original = getattr(Renderer.remove_actor, _PATCH_MARK, None)
+    if original is not None:
+        Renderer.remove_actor = original
 
 
 __all__ = ["ReflectionOptions", "Reflections", "disable", "enable"]

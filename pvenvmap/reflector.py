@@ -17,6 +17,7 @@ import warnings
 import numpy as np
 
 from . import cube, diagnostics, shaders, vtkutil
+from ._vtk import VTK_FLAT
 from .capture import CubeCapture, clipping_range, scene_props, world_lights
 from .gl import QuadCopier, RenderTarget, saved_framebuffers
 from .options import ReflectionOptions
@@ -90,6 +91,12 @@ class DynamicReflection:
     """
 
     def __init__(self, renderer, actor, options: ReflectionOptions) -> None:
+        # Everything that can refuse the actor runs before anything is made
+        # or installed, so that a refused actor is left as it was.
+        data = check_reflector(actor)
+        variant = None if options.method == "pbr_static" else _shader_variant(actor, data, options)
+        if variant is not None:
+            shaders.fragment_replacements(variant)  # raises for a variant that cannot be drawn
         self.renderer = renderer
         self.actor = actor
         self.options = options
@@ -120,17 +127,16 @@ class DynamicReflection:
         self._checked_key = None
         self._others: list = []
         self._radius_value = 0.0
-        self._shape_checked_mtime = -1
-        if self.static is None:
-            shaders.install(actor, options.method, lit=options.reflectivity < 1.0)
-            prop = actor.GetProperty()
-            prop.LightingOn()
-            prop.SetTexture(shaders.TEXTURE_NAME, self.map_target.texture)
+        self._shape = ShapeCheck()
+        self._variant = variant
+        if variant is not None:
+            shaders.install(actor, variant)
+            actor.GetProperty().SetTexture(shaders.TEXTURE_NAME, self.map_target.texture)
             self._set_uniforms(np.eye(3), scale=1.0)
         # The concavity check depends on the reflector's shape alone: done as
         # it is added (its warning then points at the add_mesh line) and
-        # again whenever its data changes.
-        self._check_shape_if_changed()
+        # again whenever its shape changes.
+        self._check_shape_if_changed(data)
 
     # -- what the map depends on -------------------------------------------------
     def centroid(self) -> np.ndarray:
@@ -140,7 +146,8 @@ class DynamicReflection:
 
     def _radius(self) -> float:
         """Bounding-sphere radius about the centroid (world units), cached."""
-        key = (self.actor.GetMTime(), self.actor.GetMapper().GetInput().GetMTime())
+        data = vtkutil.mapper_input(self.actor)
+        key = (self.actor.GetMTime(), data.GetMTime() if data is not None else None)
         if key != self._radius_key:
             points = _world_points(self.actor)
             self._radius_value = (
@@ -222,6 +229,13 @@ class DynamicReflection:
         """
         self._others = [o for o in others if o is not self]
         eye_to_world = vtkutil.eye_to_world(self.renderer)
+        data = vtkutil.mapper_input(self.actor)
+        if data is None or data.GetNumberOfPoints() == 0 or vtkutil.surface_cell_count(data) == 0:
+            # Emptied for the moment: there is nothing to mirror, and the map
+            # waits for the mesh to be refilled (its data change recaptures).
+            self.face_view(eye_to_world)
+            return
+        self._update_variant(data)
         props = scene_props(self.renderer, exclude=(self.actor,))
         face_size = self.face_size()
         lights = world_lights(self.renderer)  # once a frame: the key and the capture share it
@@ -231,18 +245,40 @@ class DynamicReflection:
             if key != self._checked_key:  # "always" recaptures; the checks need not repeat
                 self._checked_key = key
                 self.check_scene(props)
-            self._check_shape_if_changed()
+            self._check_shape_if_changed(data)
             self._pending_faces = list(range(6))
             self._pending_frame = eye_to_world if self.options.view_dependent else np.eye(3)
             self._requested = False
             self._key = key
         if self._pending_faces:
-            count = self.options.faces_per_frame
+            # Time slicing spreads the updates of a map that is already
+            # shown; until the first one is complete there is none to show.
+            count = self.options.faces_per_frame if self.captures else 6
             faces, self._pending_faces = self._pending_faces[:count], self._pending_faces[count:]
             self._render_faces(props, lights, face_size, faces)
             if not self._pending_faces:
                 self._finish_capture(face_size)
         self.face_view(eye_to_world)
+
+    def prepare(self) -> None:
+        """Give the map storage before anything can draw it.
+
+        Another reflector's faces may draw this one before its first capture:
+        its map is then the background, not an unallocated texture.
+        """
+        if self.static is None and self.map_target.size == (0, 0):
+            self.map_target.ensure_size(1, 1)
+            self.map_target.clear(self.renderer.GetBackground())
+
+    def _update_variant(self, data) -> None:
+        if self.static is not None:
+            return
+        variant = _shader_variant(self.actor, data, self.options)
+        if variant != self._variant:
+            shaders.fragment_replacements(variant)  # raises before the old one is removed
+            shaders.uninstall(self.actor, self._variant)
+            shaders.install(self.actor, variant)
+            self._variant = variant
 
     def face_view(self, eye_to_world, *, parallel: bool | None = None) -> None:
         """Orient this reflector's lookup to a camera (main or capture).
@@ -283,6 +319,12 @@ class DynamicReflection:
             faces=faces,
             before_face=self._before_face if self._others else None,
         )
+        # The faces drew the scene's actors through the same shader programs
+        # as the main view, and VTK re-sends a program's camera and light
+        # uniforms only once the camera's MTime passes the time they were
+        # last set: without this a still camera's frame draws the scene with
+        # the last face's projection and lights.
+        vtkutil.touch_cameras(self.window)
 
     def _drawn_and_clip(self, props, centroid, face_size: int, scale: float):
         """What the faces draw (proxies) and their clipping range, reused while
@@ -331,7 +373,7 @@ class DynamicReflection:
         if self.static is not None:
             self.static.release()
         else:
-            shaders.uninstall(self.actor, self.options.method)
+            shaders.uninstall(self.actor, self._variant)
             self.actor.GetProperty().RemoveTexture(shaders.TEXTURE_NAME)
         self.capture.release()
         self.proxies.clear()
@@ -366,19 +408,21 @@ class DynamicReflection:
                 "surface seen from inside is not meaningful",
             )
 
-    def _check_shape_if_changed(self) -> None:
-        data = self.actor.GetMapper().GetInput() if self.actor.GetMapper() else None
-        if data is None:
+    def _check_shape_if_changed(self, data) -> None:
+        if "concave" in self._warned or data is None or data.GetNumberOfPoints() == 0:
             return
-        if data.GetMTime() != self._shape_checked_mtime:
-            self._shape_checked_mtime = data.GetMTime()
+        if self._shape.needs_full_check(data):
             self.check_shape()
+            self._shape.record(data)
 
     def check_shape(self) -> None:
         """Warn if the reflector is concave (it would see itself)."""
         from .vtkutil import ray_caster, world_surface
 
         surface = world_surface(self.actor)
+        # Cast about the reflector's own centre: far from the origin, world
+        # coordinates leave too few digits for the rays' start offset.
+        surface.points = surface.points - np.asarray(surface.center)
         seen = diagnostics.self_visibility(
             surface.points,
             surface.regular_faces,
@@ -386,7 +430,7 @@ class DynamicReflection:
             closed=surface.n_open_edges == 0,
             cast=ray_caster(surface),
         )
-        if seen > 0.02:
+        if seen > diagnostics.CONCAVE_FRACTION:
             self._warn_once(
                 "concave",
                 f"the reflector is concave ({seen:.0%} of sampled mirror rays hit it again): "
@@ -403,10 +447,134 @@ class DynamicReflection:
             )
 
 
+def check_reflector(actor):
+    """The data set ``actor`` draws, or a clear error if it cannot be a mirror.
+
+    Raises
+    ------
+    TypeError
+        The actor draws no single data set (a ``MultiBlock``, no mapper).
+    ValueError
+        The data set has cells but no surface (only vertices or lines).
+    """
+    mapper = actor.GetMapper() if hasattr(actor, "GetMapper") else None
+    if mapper is None:
+        raise TypeError("a reflector must be an actor with a mapper")
+    if mapper.IsA("vtkCompositePolyDataMapper") or mapper.IsA("vtkCompositePolyDataMapper2"):
+        raise TypeError(
+            "a reflector must be a single mesh, not a MultiBlock: combine its blocks first "
+            "(mesh.combine().extract_surface())"
+        )
+    data = vtkutil.mapper_input(actor)
+    if data is None:
+        raise TypeError(
+            f"a reflector must draw a single data set; its mapper ({mapper.GetClassName()}) "
+            "has none"
+        )
+    if data.GetNumberOfCells() and vtkutil.surface_cell_count(data) == 0:
+        raise ValueError(
+            "a reflector needs a surface (polygons, triangle strips or 2D/3D cells); this "
+            f"{data.GetClassName()} has {data.GetNumberOfCells()} cells, none of them a surface "
+            "(points or lines cannot mirror anything)"
+        )
+    return data
+
+
+def _shader_variant(actor, data, options: ReflectionOptions) -> shaders.ShaderVariant:
+    prop = actor.GetProperty()
+    point_normals = (
+        prop.GetInterpolation() != VTK_FLAT and data.GetPointData().GetNormals() is not None
+    )
+    return shaders.ShaderVariant(
+        method=options.method,
+        lit=options.reflectivity < 1.0,
+        point_normals=bool(point_normals),
+        edges=bool(prop.GetEdgeVisibility()),
+    )
+
+
+class ShapeCheck:
+    """When the concavity check must run again, at a cost independent of the mesh.
+
+    The full check casts rays against the whole surface.  A change of the
+    surface's topology runs it again; a change of its points alone (a
+    deformation) first scores a fixed sample of vertices and their normals
+    with :func:`pvenvmap.diagnostics.tangent_plane_score`, and repeats the
+    full check only if the surface has folded markedly further than when it
+    was last checked.
+    """
+
+    GROWTH = 1.5
+    """Score growth over the last full check's that calls for another."""
+
+    FLOOR = 1e-3
+    """Scores below this (of the sample's extent) count as convex."""
+
+    def __init__(self) -> None:
+        self._topology = None
+        self._data_mtime = -1
+        self._closed = True
+        self._sample = np.zeros(0, dtype=int)
+        self._score = 0.0
+
+    @staticmethod
+    def _topology_key(data):
+        cells = (
+            (data.GetPolys().GetMTime(), data.GetStrips().GetMTime())
+            if data.IsA("vtkPolyData")
+            else (data.GetMTime(),)
+        )
+        return (data.GetClassName(), data.GetNumberOfPoints(), data.GetNumberOfCells(), cells)
+
+    def needs_full_check(self, data) -> bool:
+        if data.GetMTime() == self._data_mtime:
+            return False
+        if self._topology_key(data) != self._topology:
+            return True
+        score = self._sample_score(data)
+        if score is None:
+            return True
+        self._data_mtime = data.GetMTime()
+        return score > max(self.GROWTH * self._score, self.FLOOR)
+
+    def record(self, data) -> None:
+        """Remember the shape a full check has just judged."""
+        self._topology = self._topology_key(data)
+        self._data_mtime = data.GetMTime()
+        n = data.GetNumberOfPoints()
+        self._sample = np.unique(np.linspace(0, n - 1, min(200, n)).astype(int))
+        self._closed = _is_closed(data)
+        self._score = self._sample_score(data) or 0.0
+
+    def _sample_score(self, data) -> float | None:
+        points, normals = _sampled_points_and_normals(data, self._sample)
+        if normals is None:
+            return None
+        return diagnostics.tangent_plane_score(points, normals, closed=self._closed)
+
+
+def _is_closed(data) -> bool:
+    import pyvista as pv
+
+    mesh = pv.wrap(data)
+    surface = mesh if isinstance(mesh, pv.PolyData) else mesh.extract_surface()
+    return surface.n_open_edges == 0
+
+
+def _sampled_points_and_normals(data, sample):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    normals = data.GetPointData().GetNormals()
+    if normals is None or data.GetPoints() is None:
+        return None, None
+    points = vtk_to_numpy(data.GetPoints().GetData())
+    return points[sample].astype(float), vtk_to_numpy(normals)[sample].astype(float)
+
+
 def _world_points(actor) -> np.ndarray:
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
-    data = actor.GetMapper().GetInput()
+    data = vtkutil.mapper_input(actor)
     if data is None or not hasattr(data, "GetPoints") or data.GetPoints() is None:
         return np.zeros((0, 3))
     points = vtk_to_numpy(data.GetPoints().GetData()).astype(float)

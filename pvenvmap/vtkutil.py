@@ -33,6 +33,53 @@ def camera_matrices(renderer) -> tuple[np.ndarray, np.ndarray]:
     return matrix_to_numpy(composite), matrix_to_numpy(camera.GetViewTransformMatrix())
 
 
+def touch_cameras(render_window) -> None:
+    """Mark every renderer's camera in ``render_window`` modified."""
+    renderers = render_window.GetRenderers()
+    for i in range(renderers.GetNumberOfItems()):
+        renderers.GetItemAsObject(i).GetActiveCamera().Modified()
+
+
+def mapper_input(actor):
+    """The data set ``actor``'s mapper draws, its pipeline brought up to date.
+
+    PyVista feeds a mesh with active scalars, or one it smooth-shades,
+    through a pipeline; until the pipeline runs (at the first render) the
+    mapper's input is an empty placeholder.  ``None`` when the actor has no
+    mapper or draws no single data set (a composite mapper).
+    """
+    mapper = actor.GetMapper() if hasattr(actor, "GetMapper") else None
+    if mapper is None:
+        return None
+    if mapper.GetNumberOfInputConnections(0):
+        mapper.GetInputAlgorithm().Update()
+    data = mapper.GetInputDataObject(0, 0)
+    return data if data is not None and data.IsA("vtkDataSet") else None
+
+
+def surface_cell_count(data) -> int:
+    """How many of ``data``'s cells are surfaces or solids (dimension >= 2).
+
+    Vertices and lines cannot mirror anything.
+    """
+    from vtkmodules.vtkCommonDataModel import vtkCellTypes
+
+    if data.IsA("vtkPolyData"):
+        return int(data.GetNumberOfPolys() + data.GetNumberOfStrips())
+    if data.GetNumberOfCells() == 0:
+        return 0
+    types = vtkCellTypes()
+    data.GetCellTypes(types)
+    dims = {vtkCellTypes.GetDimension(types.GetCellType(i)) for i in range(types.GetNumberOfTypes())}
+    if max(dims, default=0) < 2:
+        return 0
+    if min(dims) >= 2:
+        return int(data.GetNumberOfCells())
+    cell_types = np.asarray(pv.wrap(data).celltypes)
+    surface_types = [t for t in np.unique(cell_types) if vtkCellTypes.GetDimension(int(t)) >= 2]
+    return int(np.isin(cell_types, surface_types).sum())
+
+
 POINT_IDS = "pvenvmap_point_ids"
 CELL_IDS = "pvenvmap_cell_ids"
 
@@ -43,7 +90,7 @@ def world_surface(actor) -> pv.PolyData:
     The point and cell arrays :data:`POINT_IDS` and :data:`CELL_IDS` give each
     output point and triangle's index in the mapper's input.
     """
-    mesh = pv.wrap(actor.GetMapper().GetInput()).copy()
+    mesh = pv.wrap(mapper_input(actor)).copy()
     mesh.point_data[POINT_IDS] = np.arange(mesh.n_points)
     mesh.cell_data[CELL_IDS] = np.arange(mesh.n_cells)
     if not isinstance(mesh, pv.PolyData):

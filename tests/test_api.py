@@ -132,11 +132,13 @@ def test_time_slicing_spreads_faces_over_frames(plotter):
     )
     plotter.screenshot()
     reflection = plotter.reflections[actor]
-    faces = reflection.capture.faces_rendered
-    assert faces == 2 and reflection.captures == 0
-    plotter.render()
-    plotter.render()
+    # the first map is made whole: until then there is none to show
     assert reflection.capture.faces_rendered == 6 and reflection.captures == 1
+    plotter.render()
+    assert reflection.capture.faces_rendered == 8 and reflection.captures == 1
+    plotter.render()
+    plotter.render()
+    assert reflection.capture.faces_rendered == 12 and reflection.captures == 2
 
 
 def test_faces_larger_than_the_window_render_at_the_size_asked(recwarn):
@@ -170,20 +172,30 @@ def test_subclasses_and_subplots():
     pl.close()
 
 
-def test_an_error_while_rendering_disables_the_reflection_instead_of_aborting(monkeypatch):
+def test_an_error_while_rendering_is_reported_once_and_the_reflection_recovers(monkeypatch):
     pl = pv.Plotter(off_screen=True, window_size=(100, 100))
-    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
+    pl.add_mesh(pv.Cube(center=(3, 0, 0)), color="red")
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection={"update": "always"}, name="mirror")
+    pl.screenshot()
+    reflection = pl.reflections[actor]
+    working = pvenvmap.DynamicReflection.on_render
 
     def broken(self, others=()):
         raise RuntimeError("capture failed")
 
     monkeypatch.setattr(pvenvmap.DynamicReflection, "on_render", broken)
-    with pytest.warns(RuntimeWarning, match="capture failed") as record:
+    with pytest.warns(RuntimeWarning, match="'mirror' could not be updated.*capture failed") as rec:
         image = pl.screenshot()
-    assert record[0].filename == __file__  # names the user's line, not pyvista's
-    assert actor not in pl.reflections
-    assert actor.GetShaderProperty().GetNumberOfShaderReplacements() == 0
+        pl.render()
+        pl.render()
+    assert len(rec) == 1  # once per cause, not once per frame
+    assert rec[0].filename == __file__  # names the user's line, not pyvista's
+    assert actor in pl.reflections and "capture failed" in pl.reflections.faults["actor 'mirror'"]
     assert image.shape == (100, 100, 3)
+    captures = reflection.captures
+    monkeypatch.setattr(pvenvmap.DynamicReflection, "on_render", working)
+    pl.render()
+    assert reflection.captures == captures + 1 and not pl.reflections.faults
     pl.close()
 
 

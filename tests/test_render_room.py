@@ -3,12 +3,14 @@ wall an analytic reflection predicts."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import pyvista as pv
 
 import pvenvmap
-from pvenvmap import cube, roomcheck, scenes, shaders, spheremap, vtkutil
+from pvenvmap import cube, roomcheck, scenes, spheremap, vtkutil
 from pvenvmap.diagnostics import ReflectionAccuracyWarning
 from pvenvmap.rays import ray_box_exit
 
@@ -225,15 +227,23 @@ def test_disc_program_draws_what_vtks_polydata_shader_draws():
 
 
 @pytest.mark.parametrize("method", LIVE_METHODS)
-def test_a_pure_mirror_leaves_out_its_lighting_without_changing_a_pixel(method):
+def test_a_pure_mirror_leaves_out_its_lighting_without_changing_a_pixel(method, monkeypatch):
     """At reflectivity 1 VTK's lighting is not in the shader at all; mixed in
     with weight 0, as for a partial mirror, it would not have shown."""
+    from pvenvmap import reflector as reflector_module
+
     pl, reflector = room_plotter(method=method)
     pl.camera_position = CAMERAS[1]
     unlit = frame(pl)
-    shaders.uninstall(reflector, method)
-    shaders.install(reflector, method, lit=True)
+    assert not pl.reflections[reflector]._variant.lit
+    choose = reflector_module._shader_variant
+    monkeypatch.setattr(
+        reflector_module,
+        "_shader_variant",
+        lambda *args: dataclasses.replace(choose(*args), lit=True),
+    )
     lit = frame(pl)
+    assert pl.reflections[reflector]._variant.lit
     pl.close()
     assert unlit.std() > 20
     np.testing.assert_array_equal(unlit, lit)

@@ -176,7 +176,9 @@ def test_readback_baseline_renders_the_same_reflection():
     for name in ("gpu", "readback"):
         pl, reflector = room_plotter()
         if name == "readback":
-            pl.reflections.add(reflector, {"resolution": 128}, implementation=ReadbackReflection)
+            pl.reflections._add(
+                reflector, {"resolution": 128}, renderer=None, implementation=ReadbackReflection
+            )
         pl.camera_position = CAMERAS[1]
         images[name] = frame(pl).astype(float)
         pl.close()
