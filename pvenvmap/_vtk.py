@@ -8,9 +8,9 @@ from vtkmodules.vtkCommonCore import VTK_UNSIGNED_CHAR, reference, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkCellLocator, vtkImageData, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkQuadricClustering
 from vtkmodules.vtkRenderingCore import (
+    VTK_FLAT,
     VTK_SCALAR_MODE_USE_CELL_DATA,
     VTK_SCALAR_MODE_USE_CELL_FIELD_DATA,
-    VTK_FLAT,
     VTK_SURFACE,
     vtkActor,
     vtkLight,
@@ -30,8 +30,8 @@ from vtkmodules.vtkRenderingOpenGL2 import (
 mutable = reference
 
 __all__ = [
-    "VTK_SCALAR_MODE_USE_CELL_DATA",
     "VTK_FLAT",
+    "VTK_SCALAR_MODE_USE_CELL_DATA",
     "VTK_SCALAR_MODE_USE_CELL_FIELD_DATA",
     "VTK_SURFACE",
     "VTK_UNSIGNED_CHAR",

@@ -21,7 +21,7 @@ from pyvista.plotting.renderer import Renderer
 
 from . import diagnostics
 from .options import ReflectionOptions, parse_options
-from .reflector import DynamicReflection, check_reflector
+from .reflector import DynamicReflection
 from .vtkutil import eye_to_world, surface_cell_count
 
 _PATCH_MARK = "__pvenvmap_original__"
@@ -150,7 +150,7 @@ class Reflections:
             key = id(reflection.actor)
             try:
                 reflection.on_render(mine)
-            except Exception as error:  # noqa: BLE001 - reported, and retried
+            except Exception as error:
                 # An exception escaping a VTK observer aborts the interpreter.
                 # Say so once per cause, draw the last map, and try again on
                 # later frames: the cause (an emptied mesh, a removed light)

@@ -93,7 +93,10 @@ _SURFACE_VERTEX = [
     ),
 ]
 _POINT_NORMAL_VERTEX = [
-    ("//VTK::Normal::Dec", "in vec3 normalMC;\nuniform mat3 normalMatrix;\nout vec3 normalVCVSOutput;"),
+    (
+        "//VTK::Normal::Dec",
+        "in vec3 normalMC;\nuniform mat3 normalMatrix;\nout vec3 normalVCVSOutput;",
+    ),
     ("//VTK::Normal::Impl", "normalVCVSOutput = normalMatrix * normalMC;"),
 ]
 _SURFACE_FRAGMENT = [
@@ -155,13 +158,19 @@ _EDGES = "\n  gl_FragData[0].rgb = mix(gl_FragData[0].rgb, edgeColor, emix * edg
 def _shade(env_expression: str, lit: bool, edges: bool = False) -> str:
     tail = _EDGES if edges else ""
     if not lit:
-        return f"""
+        return (
+            f"""
   gl_FragData[0] = vec4({env_expression}, opacity);
-""" + tail
-    return f"""
+"""
+            + tail
+        )
+    return (
+        f"""
   vec3 pvenvmapEnv = {env_expression};
   gl_FragData[0].rgb = mix(gl_FragData[0].rgb, pvenvmapEnv, pvenvmapReflectivity);
-""" + tail
+"""
+        + tail
+    )
 
 
 @dataclasses.dataclass(frozen=True)

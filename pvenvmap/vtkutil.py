@@ -70,7 +70,8 @@ def surface_cell_count(data) -> int:
         return 0
     types = vtkCellTypes()
     data.GetCellTypes(types)
-    dims = {vtkCellTypes.GetDimension(types.GetCellType(i)) for i in range(types.GetNumberOfTypes())}
+    count = types.GetNumberOfTypes()
+    dims = {vtkCellTypes.GetDimension(types.GetCellType(i)) for i in range(count)}
     if max(dims, default=0) < 2:
         return 0
     if min(dims) >= 2:
