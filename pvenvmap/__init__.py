@@ -13,6 +13,7 @@
 
 from __future__ import annotations
 
+from .diagnostics import ReflectionAccuracyWarning
 from .options import METHODS, ReflectionOptions, parse_options
 from .plotter import Reflections, disable, enable
 from .reflector import DynamicReflection
@@ -24,6 +25,7 @@ enable()
 __all__ = [
     "METHODS",
     "DynamicReflection",
+    "ReflectionAccuracyWarning",
     "ReflectionOptions",
     "Reflections",
     "disable",

@@ -519,12 +519,20 @@ class ShapeCheck:
 
     @staticmethod
     def _topology_key(data):
-        cells = (
-            (data.GetPolys().GetMTime(), data.GetStrips().GetMTime())
-            if data.IsA("vtkPolyData")
-            else (data.GetMTime(),)
-        )
-        return (data.GetClassName(), data.GetNumberOfPoints(), data.GetNumberOfCells(), cells)
+        # By content, not MTime: a pipeline (PyVista's smooth shading) builds
+        # new cell arrays on every update even when only the points moved.
+        # A fixed sample of the connectivity keeps the key's cost constant.
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+
+        key = [data.GetClassName(), data.GetNumberOfPoints(), data.GetNumberOfCells()]
+        if data.IsA("vtkPolyData"):
+            for cells in (data.GetPolys(), data.GetStrips()):
+                ids = vtk_to_numpy(cells.GetConnectivityArray())
+                pick = np.linspace(0, len(ids) - 1, min(64, len(ids))).astype(int)
+                key.append((len(ids), ids[pick].tobytes()))
+        else:
+            key.append(data.GetMTime())
+        return tuple(key)
 
     def needs_full_check(self, data) -> bool:
         if data.GetMTime() == self._data_mtime:

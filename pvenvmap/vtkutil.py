@@ -62,22 +62,28 @@ def surface_cell_count(data) -> int:
 
     Vertices and lines cannot mirror anything.
     """
-    from vtkmodules.vtkCommonDataModel import vtkCellTypes
+    from vtkmodules import vtkCommonDataModel as data_model
+
+    vtkCellTypes = data_model.vtkCellTypes
+    # VTK 9.6 moved GetDimension to vtkCellTypeUtilities
+    dimension = getattr(data_model, "vtkCellTypeUtilities", vtkCellTypes).GetDimension
 
     if data.IsA("vtkPolyData"):
         return int(data.GetNumberOfPolys() + data.GetNumberOfStrips())
     if data.GetNumberOfCells() == 0:
         return 0
     types = vtkCellTypes()
-    data.GetCellTypes(types)
+    # VTK 9.6 renamed GetCellTypes
+    distinct = getattr(data, "GetDistinctCellTypes", None) or data.GetCellTypes
+    distinct(types)
     count = types.GetNumberOfTypes()
-    dims = {vtkCellTypes.GetDimension(types.GetCellType(i)) for i in range(count)}
+    dims = {dimension(types.GetCellType(i)) for i in range(count)}
     if max(dims, default=0) < 2:
         return 0
     if min(dims) >= 2:
         return int(data.GetNumberOfCells())
     cell_types = np.asarray(pv.wrap(data).celltypes)
-    surface_types = [t for t in np.unique(cell_types) if vtkCellTypes.GetDimension(int(t)) >= 2]
+    surface_types = [t for t in np.unique(cell_types) if dimension(int(t)) >= 2]
     return int(np.isin(cell_types, surface_types).sum())
 
 

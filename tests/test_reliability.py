@@ -1,0 +1,435 @@
+"""What ordinary scripts do: still cameras, odd meshes, removals, faults.
+
+Every test here also fails on any VTK message, OpenGL error or stray Python
+warning (conftest.py, pyproject.toml).
+"""
+
+from __future__ import annotations
+
+import gc
+import weakref
+
+import numpy as np
+import pytest
+import pyvista as pv
+import vtk
+
+import pvenvmap
+from pvenvmap.options import METHODS
+
+SIZE = 160
+BACKGROUND = (0.1, 0.55, 0.25)
+LIGHTINGS = ("light kit", "three lights", "none")
+
+
+def _frame(pl):
+    pl.renderer.reset_camera_clipping_range()  # the camera was placed before the scene was
+    pl.render()
+    return pl.screenshot().astype(int)
+
+
+def _still_camera_scene(*, method, lighting, reflect, hide_mirror=False):
+    pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE), lighting=lighting)
+    pl.background_color = BACKGROUND
+    pl.add_mesh(pv.Cube(center=(3, 0, 0)), color="red")
+    pl.add_mesh(pv.Plane(center=(0, 0, -1.5), i_size=8, j_size=8), color="white")
+    ball = pl.add_mesh(pv.Sphere(center=(0, 2.5, 0), radius=0.5), color="blue")
+    options = {"method": method, "resolution": 64} if reflect else False
+    mirror = pl.add_mesh(pv.Sphere(), color="gray", dynamic_reflection=options)
+    mirror.visibility = not hide_mirror
+    pl.camera_position = [(5, -5, 3), (0, 0, 0), (0, 0, 1)]
+    return pl, ball
+
+
+def _moving_frames(**scene):
+    pl, ball = _still_camera_scene(**scene)
+    images = []
+    for step in range(4):
+        ball.position = (0.4 * step, 0.0, 0.0)
+        images.append(_frame(pl))
+    pl.close()
+    return images
+
+
+@pytest.mark.parametrize("lighting", LIGHTINGS)
+@pytest.mark.parametrize("method", METHODS)
+def test_a_recapture_with_a_still_camera_leaves_the_rest_of_the_scene_as_it_is(method, lighting):
+    """A moving object recaptures every frame; outside the mirror every frame
+    must be what the same scene draws without any reflection."""
+    reflective = _moving_frames(method=method, lighting=lighting, reflect=True)
+    plain = _moving_frames(method=method, lighting=lighting, reflect=False)
+    hidden = _moving_frames(method=method, lighting=lighting, reflect=False, hide_mirror=True)
+    for step, (a, b, c) in enumerate(zip(reflective, plain, hidden, strict=True)):
+        mirror = np.any(b != c, axis=2)
+        # grow the mirror's silhouette by two pixels: its edge is shaded, not the scene
+        for axis in (0, 1):
+            mirror = mirror | np.roll(mirror, 1, axis) | np.roll(mirror, -1, axis)
+            mirror = mirror | np.roll(mirror, 2, axis) | np.roll(mirror, -2, axis)
+        outside = ~mirror
+        changed = np.abs(a - b).max(axis=2)[outside]
+        assert mirror.mean() > 0.05, "the mirror should be in view"
+        assert np.count_nonzero(changed > 2) == 0, (
+            f"frame {step}: {np.count_nonzero(changed > 2)} pixels outside the mirror differ "
+            f"(up to {changed.max()}/255)"
+        )
+
+
+def test_a_subplot_beside_a_recapturing_reflector_is_left_as_it_is():
+    def run(reflect):
+        pl = pv.Plotter(off_screen=True, window_size=(2 * SIZE, SIZE), shape=(1, 2))
+        balls = []
+        for column in range(2):
+            pl.subplot(0, column)
+            pl.add_mesh(pv.Cube(center=(3, 0, 0)), color="red")
+            balls.append(pl.add_mesh(pv.Sphere(center=(0, 2.5, 0), radius=0.5), color="blue"))
+            pl.add_mesh(pv.Sphere(), dynamic_reflection=reflect and column == 0)
+            pl.camera_position = [(5, -5, 3), (0, 0, 0), (0, 0, 1)]
+        images = []
+        for step in range(3):
+            for ball in balls:
+                ball.position = (0.4 * step, 0.0, 0.0)
+            images.append(_frame(pl)[:, SIZE:])
+        pl.close()
+        return images
+
+    for a, b in zip(run(True), run(False), strict=True):
+        np.testing.assert_array_equal(a, b)
+
+
+# -- what a reflector can be ----------------------------------------------------
+
+
+def _sphere_with(state):
+    mesh = pv.Sphere(theta_resolution=24, phi_resolution=24)
+    kwargs = {}
+    if state == "point scalars":
+        mesh["height"] = mesh.points[:, 2]
+        kwargs["scalars"] = "height"
+    elif state == "cell scalars":
+        mesh.cell_data["index"] = np.arange(mesh.n_cells, dtype=float)
+        kwargs["scalars"] = "index"
+    elif state == "rgb":
+        mesh["colours"] = np.tile(np.array([[200, 40, 40]], np.uint8), (mesh.n_points, 1))
+        kwargs.update(scalars="colours", rgb=True)
+    elif state == "elevation":
+        mesh = mesh.elevation()
+    elif state == "texture":
+        mesh = mesh.texture_map_to_sphere()
+        kwargs["texture"] = pv.numpy_to_texture(np.full((4, 4, 3), 200, np.uint8))
+    return mesh, kwargs
+
+
+def _mesh_of_type(kind):
+    sphere = pv.Sphere(theta_resolution=24, phi_resolution=24)
+    if kind == "polys":
+        return sphere
+    if kind == "strips":
+        return sphere.strip()
+    if kind == "lines":
+        return sphere.extract_all_edges()
+    if kind == "verts":
+        return pv.PolyData(sphere.points)
+    if kind == "unstructured":
+        return sphere.cast_to_unstructured_grid()
+    if kind == "image":
+        return pv.ImageData(dimensions=(4, 4, 4), spacing=(0.5, 0.5, 0.5), origin=(-0.75,) * 3)
+    if kind == "algorithm":
+        source = vtk.vtkSphereSource()
+        source.SetThetaResolution(24)
+        source.SetPhiResolution(24)
+        return source
+    if kind == "multiblock":
+        return pv.MultiBlock([sphere])
+    raise AssertionError(kind)
+
+
+def _plotter_state(pl):
+    return (
+        len(pl.renderer.actors),
+        sorted(pl.scalar_bars.keys()),
+        tuple(map(tuple, pl.camera_position)),
+        len(pl.reflections),
+    )
+
+
+def _shows_the_environment(pl, actor):
+    """Most of the reflector's pixels show the background or the red cube."""
+    actor.visibility = False
+    without = _frame(pl)
+    actor.visibility = True
+    with_it = _frame(pl)
+    mask = np.any(with_it != without, axis=2)
+    pixels = with_it[mask]
+    background = np.all(np.abs(pixels - np.array(BACKGROUND) * 255) < 20, axis=1)
+    red = (pixels[:, 0] > 150) & (pixels[:, 1] < 60) & (pixels[:, 2] < 60)
+    return mask.sum() > 100 and np.mean(background | red) > 0.5
+
+
+# behind the camera, filling most of what the mirror's centre sees
+_RED_WALL = pv.Cube(center=(0, -6, 0), x_length=14, y_length=0.5, z_length=14)
+
+
+def _environment_plotter():
+    pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
+    pl.background_color = BACKGROUND
+    pl.add_mesh(_RED_WALL, color="red", lighting=False)
+    pl.camera_position = [(0, -4, 0), (0, 0, 0), (0, 0, 1)]
+    return pl
+
+
+@pytest.mark.parametrize(
+    "state", ["none", "point scalars", "cell scalars", "rgb", "elevation", "texture"]
+)
+def test_a_reflector_reflects_whatever_its_mapper_is_given(state):
+    pl = _environment_plotter()
+    mesh, kwargs = _sphere_with(state)
+    actor = pl.add_mesh(mesh, dynamic_reflection=True, **kwargs)
+    assert _shows_the_environment(pl, actor)
+    pl.close()
+
+
+@pytest.mark.parametrize(
+    ("kind", "error"),
+    [
+        ("polys", None),
+        ("strips", None),
+        ("unstructured", None),
+        ("image", None),
+        ("algorithm", None),
+        ("lines", ValueError),
+        ("verts", ValueError),
+        ("multiblock", TypeError),
+    ],
+)
+@pytest.mark.parametrize("scalars", [False, True])
+def test_every_mesh_type_reflects_or_is_refused_leaving_the_plotter_as_it_was(kind, error, scalars):
+    pl = _environment_plotter()
+    pl.screenshot()
+    mesh = _mesh_of_type(kind)
+    kwargs = {}
+    if scalars and kind not in ("algorithm", "multiblock"):
+        mesh["values"] = np.arange(mesh.n_points, dtype=float)
+        kwargs["scalars"] = "values"
+    before = _plotter_state(pl)
+    if error is None:
+        actor = pl.add_mesh(mesh, dynamic_reflection=True, **kwargs)
+        assert _shows_the_environment(pl, actor)
+    else:
+        with pytest.raises(error, match="single mesh|needs a surface"):
+            pl.add_mesh(mesh, dynamic_reflection=True, **kwargs)
+        assert _plotter_state(pl) == before
+        _frame(pl)  # and it still draws, without errors
+    pl.close()
+
+
+def test_an_empty_mesh_is_accepted_and_reflects_once_filled():
+    """PyVista draws an empty mesh it smooth-shades (as a reflector is): so does
+    pvenvmap, from the frame the mesh gets a surface."""
+    pl = _environment_plotter()
+    mesh = pv.PolyData()
+    actor = pl.add_mesh(mesh, dynamic_reflection=True)
+    _frame(pl)
+    assert pl.reflections[actor].captures == 0
+    mesh.copy_from(pv.Sphere())
+    assert _shows_the_environment(pl, actor)
+    pl.close()
+
+
+def test_a_reflector_added_through_the_api_is_checked_before_anything_changes():
+    pl = _environment_plotter()
+    actor = pl.add_mesh(pv.Line())
+    replacements = actor.GetShaderProperty().GetNumberOfShaderReplacements()
+    with pytest.raises(ValueError, match="needs a surface"):
+        pl.reflections.add(actor)
+    assert actor not in pl.reflections
+    assert actor.GetShaderProperty().GetNumberOfShaderReplacements() == replacements
+    _frame(pl)
+    pl.close()
+
+
+# -- what happens to a reflector ---------------------------------------------------
+
+
+def test_an_emptied_mesh_gets_its_reflection_back_when_refilled():
+    pl = _environment_plotter()
+    mesh = pv.Sphere()
+    full = mesh.copy()
+    actor = pl.add_mesh(mesh, dynamic_reflection=True)
+    assert _shows_the_environment(pl, actor)
+    mesh.copy_from(pv.PolyData())
+    _frame(pl)
+    _frame(pl)
+    mesh.copy_from(full)
+    assert _shows_the_environment(pl, actor)
+    assert not pl.reflections.faults
+    pl.close()
+
+
+def test_no_lights_still_mirrors_and_a_light_added_back_keeps_it():
+    pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE), lighting="none")
+    pl.background_color = BACKGROUND
+    pl.add_mesh(_RED_WALL, color="red", lighting=False)
+    pl.camera_position = [(0, -4, 0), (0, 0, 0), (0, 0, 1)]
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection={"update": "always"})
+    assert _shows_the_environment(pl, actor)
+    pl.add_light(pv.Light(light_type="headlight"))
+    assert _shows_the_environment(pl, actor)
+    pl.remove_all_lights()
+    assert _shows_the_environment(pl, actor)
+    pl.close()
+
+
+@pytest.mark.parametrize("method", ["spheremap", "cubemap"])
+def test_removing_and_adding_the_same_actor_back_reflects_at_once(method):
+    pl = _environment_plotter()
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection={"method": method})
+    expected = _frame(pl)
+    pl.reflections.remove(actor)
+    _frame(pl)
+    pl.reflections.add(actor, {"method": method})
+    np.testing.assert_allclose(_frame(pl), expected, atol=2)
+    pl.close()
+
+
+@pytest.mark.parametrize("method", ["spheremap", "cubemap"])
+def test_time_slicing_shows_a_whole_map_from_the_first_frame(method):
+    images = []
+    for faces in (6, 1):
+        pl = _environment_plotter()
+        pl.add_mesh(pv.Sphere(), dynamic_reflection={"method": method, "faces_per_frame": faces})
+        images.append(_frame(pl))
+        pl.close()
+    np.testing.assert_array_equal(images[0], images[1])
+
+
+def test_two_reflectors_one_with_texture_coordinates_draw_without_errors():
+    pl = _environment_plotter()
+    first = pl.add_mesh(pv.Sphere(center=(-2, 0, 0), radius=0.5), dynamic_reflection=True)
+    second = pl.add_mesh(pv.Cube(center=(2, 0, 0)), dynamic_reflection=True)
+    assert second.GetMapper().GetInput().GetPointData().GetTCoords() is not None
+    _frame(pl)
+    assert pl.reflections[first].captures == pl.reflections[second].captures == 1
+    pl.close()
+
+
+def test_edges_shown_on_a_reflector_stay_shown():
+    counts = {}
+    for edges in (False, True):
+        pl = _environment_plotter()
+        pl.add_mesh(pv.Sphere(), show_edges=edges, edge_color="yellow", dynamic_reflection=True)
+        image = _frame(pl)
+        yellow = (image[..., 0] > 200) & (image[..., 1] > 200) & (image[..., 2] < 80)
+        counts[edges] = int(yellow.sum())
+        pl.close()
+    assert counts[False] == 0 and counts[True] > 500
+
+
+@pytest.mark.parametrize("shading", [{}, {"smooth_shading": False}])
+def test_a_flat_face_reflects_like_a_flat_mirror(shading):
+    """A box's front face, seen in parallel projection, reflects one direction
+    everywhere: one colour, unless its normals were averaged into its edges."""
+    pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
+    pl.background_color = BACKGROUND
+    pl.add_mesh(_RED_WALL, color="red", lighting=False)
+    box = pl.add_mesh(pv.Cube(), dynamic_reflection={"method": "cubemap"}, **shading)
+    pl.camera_position = [(0, -5, 0), (0, 0, 0), (0, 0, 1)]
+    pl.enable_parallel_projection()
+    pl.camera.parallel_scale = 1.0
+    image = _frame(pl)
+    face = image[40:120, 40:120].reshape(-1, 3)
+    assert np.abs(face - face.mean(axis=0)).max() < 4
+    assert face.mean(axis=0)[0] > 150  # and that colour is the red sphere's
+    assert pl.reflections[box]._variant.point_normals is shading.get("smooth_shading", True)
+    pl.close()
+
+
+def test_the_per_vertex_method_refuses_flat_shading_clearly():
+    pl = _environment_plotter()
+    before = _plotter_state(pl)
+    with pytest.raises(ValueError, match="spheremap_vertex.*point normals"):
+        pl.add_mesh(
+            pv.Sphere(), smooth_shading=False, dynamic_reflection={"method": "spheremap_vertex"}
+        )
+    assert _plotter_state(pl) == before
+    pl.close()
+
+
+def test_removed_reflectors_are_released_before_any_render():
+    pl = _environment_plotter()
+    alive = weakref.WeakSet()
+    for _ in range(20):
+        actor = pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
+        alive.add(pl.reflections[actor])
+        pl.remove_actor(actor)
+    gc.collect()
+    assert len(pl.reflections._items) == 0
+    assert len(alive) == 0
+    pl.close()
+
+
+def test_a_deformed_reflector_is_not_rechecked_for_concavity_while_it_stays_convex(
+    monkeypatch,
+):
+    pl = _environment_plotter()
+    mesh = pv.Sphere()
+    actor = pl.add_mesh(mesh, dynamic_reflection=True)
+    reflection = pl.reflections[actor]
+    checks = []
+    full_check = type(reflection).check_shape
+    monkeypatch.setattr(
+        type(reflection), "check_shape", lambda self: checks.append(1) or full_check(self)
+    )
+    original = mesh.points.copy()
+    for step in range(5):  # a breathing sphere: convex throughout
+        mesh.points = original * (1.0 + 0.05 * step)
+        _frame(pl)
+    assert checks == []
+    # a dent makes it concave: the pre-test sends it to the full check, which warns
+    dented = original.copy()
+    dented[original[:, 2] > 0.3] *= [1.0, 1.0, -0.2]
+    with pytest.warns(pvenvmap.ReflectionAccuracyWarning, match="concave"):
+        mesh.points = dented
+        _frame(pl)
+    assert checks == [1]
+    pl.close()
+
+
+@pytest.mark.parametrize(
+    "mesh",
+    [
+        pv.Sphere(center=(1000.0, -2000.0, 500.0)),
+        pv.Sphere().remove_cells([0, 1]),
+        pv.Sphere(theta_resolution=40, phi_resolution=40).clip("z", value=-0.9),
+    ],
+    ids=["far from the origin", "two cells removed", "open at its base"],
+)
+def test_convex_reflectors_raise_no_concavity_warning(mesh):
+    pl = _environment_plotter()
+    pl.add_mesh(mesh, dynamic_reflection=True)  # any warning fails the test
+    _frame(pl)
+    pl.close()
+
+
+def test_degenerate_triangles_raise_no_numpy_warnings():
+    sphere = pv.Sphere()
+    points = np.vstack([sphere.points, [[0.0, 0.0, 2.0]] * 3])
+    n = sphere.n_points
+    faces = np.hstack([sphere.faces, [3, n, n + 1, n + 2], [3, 0, 0, 1]])
+    pl = _environment_plotter()
+    pl.add_mesh(pv.PolyData(points, faces), dynamic_reflection=True)
+    _frame(pl)
+    pl.close()
+
+
+def test_the_suite_catches_an_opengl_error_left_by_a_frame(fail_on_gl_errors):
+    """The fixture that fails tests on GL errors does see them."""
+    import ctypes
+
+    pl = pv.Plotter(off_screen=True, window_size=(32, 32))
+    pl.add_mesh(pv.Sphere())
+    gl = ctypes.CDLL("libOpenGL.so.0")
+    pl.renderer.AddObserver("EndEvent", lambda *_: gl.glEnable(0xFFFF))  # GL_INVALID_ENUM
+    pl.screenshot()
+    pl.close()
+    assert any("0x0500" in error for error in fail_on_gl_errors)
+    fail_on_gl_errors.clear()
