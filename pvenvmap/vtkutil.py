@@ -62,7 +62,7 @@ def surface_cell_count(data) -> int:
 
     Vertices and lines cannot mirror anything.
     """
-    from vtkmodules import vtkCommonDataModel as data_model
+    from vtkmodules import vtkCommonDataModel as data_model  # noqa: N813
 
     vtkCellTypes = data_model.vtkCellTypes
     # VTK 9.6 moved GetDimension to vtkCellTypeUtilities

@@ -215,7 +215,7 @@ def test_every_mesh_type_reflects_or_is_refused_leaving_the_plotter_as_it_was(ki
         actor = pl.add_mesh(mesh, dynamic_reflection=True, **kwargs)
         assert _shows_the_environment(pl, actor)
     else:
-        with pytest.raises(error, match="single mesh|needs a surface"):
+        with pytest.raises(error, match=r"single mesh|needs a surface"):
             pl.add_mesh(mesh, dynamic_reflection=True, **kwargs)
         assert _plotter_state(pl) == before
         _frame(pl)  # and it still draws, without errors
@@ -346,7 +346,7 @@ def test_a_flat_face_reflects_like_a_flat_mirror(shading):
 def test_the_per_vertex_method_refuses_flat_shading_clearly():
     pl = _environment_plotter()
     before = _plotter_state(pl)
-    with pytest.raises(ValueError, match="spheremap_vertex.*point normals"):
+    with pytest.raises(ValueError, match=r"spheremap_vertex.*point normals"):
         pl.add_mesh(
             pv.Sphere(), smooth_shading=False, dynamic_reflection={"method": "spheremap_vertex"}
         )
