@@ -40,6 +40,20 @@ def scene_props(renderer, exclude=()) -> list:
     return out
 
 
+def detach_props(renderer) -> None:
+    """Take every prop out of a capture renderer without releasing its GPU data.
+
+    ``vtkRenderer.RemoveViewProp`` (and ``RemoveAllViewProps``) also releases
+    the prop's graphics resources, as if it left the window: for a prop the
+    main view still draws, that frees its buffers and its textures (another
+    reflector's map among them) from under it.
+    """
+    props = renderer.GetViewProps()
+    for i in range(props.GetNumberOfItems()):
+        props.GetItemAsObject(i).RemoveConsumer(renderer)
+    props.RemoveAllItems()
+
+
 def world_lights(renderer) -> list:
     """Copies of ``renderer``'s lights fixed in world space.
 
@@ -135,7 +149,7 @@ class CubeCapture:
     def _sync(self, props, lights, background) -> None:
         if [id(p) for p in props] != [id(p) for p in self._props]:
             for ren in self.renderers:
-                ren.RemoveAllViewProps()
+                detach_props(ren)
                 for prop in props:
                     ren.AddViewProp(prop)
             self._props = list(props)
@@ -227,7 +241,7 @@ class CubeCapture:
     def release(self) -> None:
         """Drop props and free GL resources."""
         for ren in self.renderers:
-            ren.RemoveAllViewProps()
+            detach_props(ren)
             ren.RemoveAllLights()
         self._props = []
         self.atlas.release()

@@ -433,3 +433,37 @@ def test_the_suite_catches_an_opengl_error_left_by_a_frame(fail_on_gl_errors):
     pl.close()
     assert any("0x0500" in error for error in fail_on_gl_errors)
     fail_on_gl_errors.clear()
+
+
+def test_removing_one_reflector_leaves_the_other_drawing():
+    """Taking a prop out of a capture renderer must not free what the main view
+    still draws (VTK's RemoveViewProp releases a prop's GPU data)."""
+    pl = _environment_plotter()
+    kept = pl.add_mesh(pv.Sphere(center=(-0.8, 0, 0), radius=0.3), dynamic_reflection=True)
+    gone = pl.add_mesh(pv.Sphere(center=(0.8, 0, 0), radius=0.3), dynamic_reflection=True)
+    _frame(pl)
+    pl.remove_actor(gone)
+    assert _shows_the_environment(pl, kept)  # and no GL error (the fixture checks)
+    pl.close()
+
+
+def test_the_soak_script_runs_clean_in_short():
+    import json
+    import pathlib
+    import subprocess
+    import sys
+
+    script = pathlib.Path(__file__).parents[1] / "benchmarks" / "soak.py"
+    result = subprocess.run(
+        [sys.executable, str(script), "--frames", "20"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=True,
+    )
+    report = json.loads(result.stdout)
+    for phase in ("still", "orbit", "cycles", "cycles_unrendered"):
+        assert report[phase]["gl_errors"] == 0, phase
+        assert report[phase]["reflections_alive"] == 0, phase
+        assert report[phase]["memory_growth_mb"] < 50, phase
+    assert report["reflections_alive_after_close"] == 0
