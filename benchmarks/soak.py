@@ -47,10 +47,10 @@ def _gl_errors():
             continue
         function.restype = ctypes.c_uint
 
-        def errors(window):
+        def errors(window, get_error=function):
             window.MakeCurrent()
             found = 0
-            while function() != 0 and found < 16:
+            while get_error() != 0 and found < 16:
                 found += 1
             return found
 

@@ -334,7 +334,7 @@ def plot(results: dict, path) -> None:
 def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
     """Run everything, print a table, write bench.json and bench.png."""
     if quick:
-        frames = frame_ratios(window=(320, 240), face=64, triangles=20_000, repeats=4)
+        frames = frame_ratios(window=window, face=64, triangles=20_000, repeats=4)
         proxies = proxy_ratios(face=64, heavy=400_000, light=20_000, repeats=3)
         start = cold_start(repeats=1)
     else:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+from pathlib import Path
 
 
 def _has_display() -> bool:
@@ -62,38 +63,95 @@ def render_demo(
         pl.show()
 
 
+def window_size(text: str) -> tuple[int, int]:
+    """Parse ``WIDTHxHEIGHT`` (``argparse`` type): two whole numbers from 16 to 8192."""
+    parts = text.lower().split("x")
+    try:
+        width, height = (int(v) for v in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"expected WIDTHxHEIGHT such as 640x480, got {text!r}"
+        ) from None
+    if not (16 <= width <= 8192 and 16 <= height <= 8192):
+        raise argparse.ArgumentTypeError(f"width and height must be 16 to 8192, got {text!r}")
+    return width, height
+
+
+def writable_dir(path: str) -> str:
+    """Check, before minutes of measuring, that ``path`` is or can become a folder."""
+    try:
+        Path(path).mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise argparse.ArgumentTypeError(f"{path!r}: {error.strerror}") from None
+    if not os.access(path, os.W_OK):
+        raise argparse.ArgumentTypeError(f"{path!r}: cannot write there")
+    return path
+
+
+def writable_file(path: str) -> str:
+    """Check that a file can be written at ``path`` (its folder exists and is writable)."""
+    folder = Path(path).parent
+    if Path(path).is_dir():
+        raise argparse.ArgumentTypeError(f"{path!r} is a folder, not a file")
+    if not folder.is_dir() or not os.access(folder, os.W_OK):
+        raise argparse.ArgumentTypeError(f"{path!r}: no writable folder {str(folder)!r}")
+    return path
+
+
 def main(argv=None) -> int:
     """Entry point of the ``pvenvmap`` command."""
+    from pvenvmap import __version__
     from pvenvmap.options import METHODS
 
     parser = argparse.ArgumentParser(prog="pvenvmap", description=__doc__)
+    parser.add_argument("--version", action="version", version=f"pvenvmap {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     demo = sub.add_parser(
         "demo", help="render the built-in scene to an image (and a window if there is a display)"
     )
-    demo.add_argument("--output", default="pvenvmap-demo.png", help="PNG to write")
-    demo.add_argument("--gif", default=None, help="also write an orbit GIF here")
+    demo.add_argument(
+        "--output", default="pvenvmap-demo.png", type=writable_file, help="PNG to write"
+    )
+    demo.add_argument(
+        "--gif", default=None, type=writable_file, help="also write an orbit GIF here"
+    )
     demo.add_argument("--method", default="spheremap", choices=METHODS)
     demo.add_argument("--no-window", action="store_true", help="never open a window")
     chart = sub.add_parser(
         "chart", help="error against frame time for every method (PNG, CSV, JSON)"
     )
     chart.add_argument("--quick", action="store_true", help="a CI-sized run")
-    chart.add_argument("--output-dir", default="chart", help="where to write chart.png/.csv/.json")
+    chart.add_argument(
+        "--output-dir",
+        default="chart",
+        type=writable_dir,
+        help="where to write chart.png/.csv/.json",
+    )
     chart.add_argument("--replot", default=None, help="redraw from a saved chart.json")
     bench = sub.add_parser("bench", help="frame-cost ratios (table, JSON, PNG)")
     bench.add_argument("--quick", action="store_true", help="a CI-sized run")
-    bench.add_argument("--output-dir", default="bench")
-    bench.add_argument("--window", default="640x480", help="WIDTHxHEIGHT of the main window")
+    bench.add_argument("--output-dir", default="bench", type=writable_dir)
+    bench.add_argument(
+        "--window",
+        default=None,
+        type=window_size,
+        help="WIDTHxHEIGHT of the main window (default 640x480, 320x240 with --quick)",
+    )
     args = parser.parse_args(argv)
     if args.command == "bench":
         from pvenvmap.bench import main as bench_main
 
-        width, height = (int(v) for v in args.window.lower().split("x"))
-        return bench_main(quick=args.quick, output_dir=args.output_dir, window=(width, height))
+        window = args.window or ((320, 240) if args.quick else (640, 480))
+        return bench_main(quick=args.quick, output_dir=args.output_dir, window=window)
     if args.command == "chart":
+        from pvenvmap.chart import load
         from pvenvmap.chart import main as chart_main
 
+        if args.replot:
+            try:
+                load(args.replot)
+            except (OSError, ValueError, KeyError, TypeError) as error:
+                parser.error(f"--replot {args.replot!r} is not a readable chart.json: {error}")
         return chart_main(quick=args.quick, output_dir=args.output_dir, replot=args.replot)
     if args.command == "demo":
         render_demo(

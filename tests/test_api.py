@@ -222,3 +222,32 @@ def test_reflectors_in_two_subplots_each_capture_their_own_renderer():
         fraction, _ = match_fraction(pl, actor, image=half)
         assert fraction > 0.985
     pl.close()
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["bench", "--window", "12"], "expected WIDTHxHEIGHT"),
+        (["bench", "--window", "4x4"], "16 to 8192"),
+        (["demo", "--output", "/nonexistent-folder/x.png"], "no writable folder"),
+        (["chart", "--output-dir", __file__ + "/sub"], "--output-dir"),
+        (["chart", "--replot", __file__], "not a readable chart.json"),
+    ],
+)
+def test_the_command_line_refuses_bad_arguments_before_doing_any_work(argv, message, capsys):
+    from pvenvmap.cli import main
+
+    with pytest.raises(SystemExit) as exit_info:
+        main(argv)
+    assert exit_info.value.code == 2
+    assert message in capsys.readouterr().err
+
+
+def test_the_command_line_has_a_version_and_runs_as_a_module():
+    import subprocess
+    import sys
+
+    result = subprocess.run(
+        [sys.executable, "-m", "pvenvmap", "--version"], capture_output=True, text=True, check=True
+    )
+    assert result.stdout.strip() == f"pvenvmap {pvenvmap.__version__}"
