@@ -5,7 +5,6 @@ At the repository root so that it also covers the doctests in ``pvenvmap/``.
 
 from __future__ import annotations
 
-import ctypes
 import os
 
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
@@ -13,6 +12,8 @@ os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 import pytest
 import pyvista as pv
 import vtk
+
+from pvenvmap.gl import gl_errors
 
 pv.OFF_SCREEN = True
 
@@ -46,31 +47,13 @@ def fail_on_vtk_messages():
         pytest.fail("VTK reported:\n" + "\n".join(catcher.messages))
 
 
-def _gl_get_error():
-    for name in ("libOpenGL.so.0", "libGL.so.1"):
-        try:
-            function = ctypes.CDLL(name).glGetError
-        except (OSError, AttributeError):
-            continue
-        function.restype = ctypes.c_uint
-        return function
-    raise RuntimeError("no OpenGL library to ask glGetError from (libOpenGL.so.0 or libGL.so.1)")
-
-
-_GL_GET_ERROR = _gl_get_error()
-
-
 @pytest.fixture(autouse=True)
 def fail_on_gl_errors(monkeypatch):
     """Fail a test after which any frame left an OpenGL error behind."""
     errors: list[str] = []
 
     def check(window, _event=None):
-        window.MakeCurrent()
-        for _ in range(16):  # glGetError reports one error flag per call
-            code = _GL_GET_ERROR()
-            if code == 0:
-                break
+        for code in gl_errors(window):
             errors.append(f"GL error 0x{code:04x} after a frame of {window.GetClassName()}")
 
     original = pv.Plotter.__init__

@@ -17,7 +17,6 @@ errors seen after frames, and frames per second.  Usage::
 from __future__ import annotations
 
 import argparse
-import ctypes
 import gc
 import json
 import os
@@ -30,6 +29,7 @@ import numpy as np
 import pyvista as pv
 
 import pvenvmap
+from pvenvmap.gl import gl_errors
 
 PHASES = ("still", "orbit", "cycles", "cycles_unrendered")
 
@@ -37,25 +37,6 @@ PHASES = ("still", "orbit", "cycles", "cycles_unrendered")
 def _rss_mb() -> float:
     with open("/proc/self/statm") as statm:
         return int(statm.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
-
-
-def _gl_errors():
-    for name in ("libOpenGL.so.0", "libGL.so.1"):
-        try:
-            function = ctypes.CDLL(name).glGetError
-        except (OSError, AttributeError):
-            continue
-        function.restype = ctypes.c_uint
-
-        def errors(window, get_error=function):
-            window.MakeCurrent()
-            found = 0
-            while get_error() != 0 and found < 16:
-                found += 1
-            return found
-
-        return errors
-    return lambda window: 0
 
 
 def _alive() -> int:
@@ -76,7 +57,6 @@ def _scene():
 
 def run(frames: int) -> dict:
     """Run every phase for ``frames`` frames; return the report."""
-    count_errors = _gl_errors()
     report = {}
     for phase in PHASES:
         pl, ball, box = _scene()
@@ -101,7 +81,7 @@ def run(frames: int) -> dict:
                 del actor
             if phase != "cycles_unrendered":
                 pl.render()
-                errors += count_errors(pl.ren_win)
+                errors += len(gl_errors(pl.ren_win))
         elapsed = time.perf_counter() - start
         gc.collect()
         report[phase] = {

@@ -10,6 +10,8 @@ CPU unless :meth:`RenderTarget.read_rgb` is called.
 from __future__ import annotations
 
 import contextlib
+import ctypes
+import functools
 
 import numpy as np
 
@@ -20,6 +22,33 @@ GL_SCISSOR_TEST = 0x0C11
 GL_DEPTH_TEST = 0x0B71
 GL_BLEND = 0x0BE2
 GL_COLOR_BUFFER_BIT = 0x4000
+
+
+@functools.cache
+def _gl_get_error():
+    for name in ("libOpenGL.so.0", "libGL.so.1"):
+        try:
+            function = ctypes.CDLL(name).glGetError
+        except (OSError, AttributeError):
+            continue
+        function.restype = ctypes.c_uint
+        return function
+    raise RuntimeError("no OpenGL library to ask glGetError from (libOpenGL.so.0 or libGL.so.1)")
+
+
+def gl_errors(render_window) -> list[int]:
+    """Drain and return the OpenGL error codes pending in ``render_window``'s context.
+
+    For tests and the soak benchmark: VTK's release builds do not check.
+    """
+    render_window.MakeCurrent()
+    codes = []
+    for _ in range(16):  # glGetError reports one error flag per call
+        code = _gl_get_error()()
+        if code == 0:
+            break
+        codes.append(int(code))
+    return codes
 
 
 class RenderTarget:
