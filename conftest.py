@@ -5,7 +5,9 @@ At the repository root so that it also covers the doctests in ``pvenvmap/``.
 
 from __future__ import annotations
 
+import gc
 import os
+import weakref
 
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
@@ -13,7 +15,7 @@ import pytest
 import pyvista as pv
 import vtk
 
-from pvenvmap.gl import gl_errors
+from pvenvmap.render.framebuffers import gl_errors
 
 pv.OFF_SCREEN = True
 
@@ -68,9 +70,71 @@ def fail_on_gl_errors(monkeypatch):
         pytest.fail("OpenGL reported:\n" + "\n".join(sorted(set(errors))))
 
 
+class _Census:
+    """Every plotter and pvenvmap object made, held weakly."""
+
+    def __init__(self) -> None:
+        self.alive: weakref.WeakSet = weakref.WeakSet()
+
+    def survivors(self) -> list:
+        if len(self.alive):
+            gc.collect()  # plotters hold reference cycles
+        return list(self.alive)
+
+
+_CENSUS = _Census()
+
+
+def _counted(cls) -> None:
+    original = cls.__init__
+
+    def init(self, *args, **kwargs):
+        original(self, *args, **kwargs)
+        _CENSUS.alive.add(self)
+
+    cls.__init__ = init
+
+
+def _count_objects() -> None:
+    # Every DynamicReflection owns a Method, so counting methods counts
+    # reflections too; wrapping DynamicReflection.__init__ itself would put a
+    # conftest frame under the accuracy warnings it raises.
+    from pvenvmap.methods import Method
+
+    for cls in (Method, pv.BasePlotter):
+        _counted(cls)
+
+
+_count_objects()
+
+
+@pytest.fixture(autouse=True)
+def check_gc(request):
+    """Fail a test that leaves a plotter or a pvenvmap object alive (PyVista's ``check_gc``).
+
+    A test that means to keep one marks itself ``@pytest.mark.keeps_objects``.
+    """
+    before = {id(o) for o in _CENSUS.survivors()}
+    yield
+    if request.node.get_closest_marker("keeps_objects"):
+        return
+    # A fixture's value stays referenced by the test item until the very end;
+    # a closed plotter held that way is not a leak.
+    held = {id(v) for v in request.node.funcargs.values()}
+    left = [
+        o
+        for o in _CENSUS.survivors()
+        if id(o) not in before and not (id(o) in held and getattr(o, "_closed", False))
+    ]
+    if left:
+        names = sorted({type(o).__name__ for o in left})
+        pytest.fail(f"{len(left)} object(s) outlived the test: {', '.join(names)}")
+
+
 @pytest.fixture
 def plotter():
     """An off-screen plotter closed after the test."""
     pl = pv.Plotter(off_screen=True, window_size=(200, 200))
     yield pl
     pl.close()
+    del pl

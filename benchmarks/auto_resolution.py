@@ -24,10 +24,10 @@ DIAMETERS = (90, 150, 270, 400)
 def measure(repeats: int = 9) -> list[dict]:
     from disc_pass import live_plotter  # this folder's: scripts run from here
 
-    from pvenvmap import bench
+    from pvenvmap.tools import bench
 
     pl, reflection, disc = live_plotter({"update": "always"})
-    remap = reflection.remap
+    remap = reflection.method.remap
     direction = np.array([7.0, -6.0, 3.5]) / np.linalg.norm([7.0, -6.0, 3.5])
     radius = 1.2  # the reflector sphere's bounding radius about its centroid
     rows = []
@@ -44,7 +44,7 @@ def measure(repeats: int = 9) -> list[dict]:
         rows.append(
             {
                 "diameter": diameter,
-                "face": reflection.capture.face_size,
+                "face": reflection.face_size,
                 "map": remap.target.size[0],
                 "six_faces_ms": 1000 * float(np.median(six)),
                 "disc_ms": 1000 * float(np.median(disc)),

@@ -28,9 +28,9 @@ def live_plotter(options: dict):
     os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
     import warnings
 
-    from pvenvmap import bench
     from pvenvmap.diagnostics import ReflectionAccuracyWarning
-    from pvenvmap.measure import new_plotter
+    from pvenvmap.tools import bench
+    from pvenvmap.tools.measure import new_plotter
 
     warnings.simplefilter("ignore", ReflectionAccuracyWarning)
     pl = new_plotter(1)
@@ -38,7 +38,7 @@ def live_plotter(options: dict):
     bench.environment(pl)
     bench._reflector(pl, options)
     reflection = next(iter(pl.reflections))
-    remap, window = reflection.remap, pl.render_window
+    remap, window = reflection.method.remap, pl.render_window
     disc: list[float] = []
     render = remap.render
 
@@ -55,7 +55,7 @@ def live_plotter(options: dict):
 
 
 def measure(repeats: int = 15) -> dict:
-    from pvenvmap import bench
+    from pvenvmap.tools import bench
 
     pl, reflection, disc = live_plotter({"update": "always", "resolution": 256})
     disc.clear()
@@ -63,11 +63,11 @@ def measure(repeats: int = 15) -> dict:
     for _ in range(repeats):
         frame.append(bench._frame(pl))
         six.append(bench._six_bare_faces(pl))
-    map_size = reflection.remap.target.size[0]
+    map_size = reflection.method.remap.target.size[0]
     pl.close()
     return {
         "map_size": map_size,
-        "triangles": len(reflection.remap.mesh.triangles),
+        "triangles": len(reflection.method.remap.mesh.triangles),
         "disc_ms": 1000 * float(np.median(disc)),
         "frame_ms": 1000 * float(np.median(frame)),
         "six_faces_ms": 1000 * float(np.median(six)),

@@ -2,31 +2,29 @@
 
     python benchmarks/regimes.py > regimes.md
 
-Uses the same scenes and checks as tests/test_regimes.py and
-tests/test_render_room.py, over all methods.
+Uses the same measurements as the tests (:mod:`pvenvmap.tools.regimes`), over
+all methods.
 """
 
 from __future__ import annotations
 
 import os
-import sys
 import warnings
 
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 
 import numpy as np
 
 import pvenvmap
-from pvenvmap import measure
 from pvenvmap.diagnostics import ReflectionAccuracyWarning
-from tests.test_regimes import (
+from pvenvmap.tools import measure
+from pvenvmap.tools.regimes import (
     concave_bowl_errors,
     near_object_error,
     non_uniform_fraction,
     scaled_room_fraction,
+    seam_errors,
 )
-from tests.test_seams import border_errors
 
 warnings.simplefilter("ignore", ReflectionAccuracyWarning)
 METHODS = pvenvmap.METHODS
@@ -40,9 +38,9 @@ def main():
             f"{a['angular_p99_by_band'][0]:.2f} / {a['angular_p99_by_band'][-1]:.2f} deg"
         )
         if m != "pbr_static":
-            fixed, _ = border_errors(True, 32) if m == "spheremap" else (None, None)
+            fixed, _ = seam_errors(True, 32) if m == "spheremap" else (None, None)
             if fixed is not None:
-                broken, _ = border_errors(False, 32)
+                broken, _ = seam_errors(False, 32)
                 rows[m]["seam: border pixels off by >0.15 (fix on / off)"] = (
                     f"{np.mean(fixed > 0.15):.1%} / {np.mean(broken > 0.15):.1%}"
                 )

@@ -2,22 +2,21 @@
 
     python benchmarks/room_match.py
 
-The same check as tests/test_render_room.py, printed for every method and camera.
+The same check as tests/methods/test_room.py, printed for every method and camera.
 """
 
 from __future__ import annotations
 
 import os
-import sys
 
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 
 import numpy as np
+import pyvista as pv
 
 import pvenvmap
-from pvenvmap import roomcheck, scenes
-from tests.test_render_room import CAMERAS, frame, match_fraction, room_plotter
+from pvenvmap.tools import regimes, scenes
+from pvenvmap.truth import room
 
 
 def main():
@@ -28,12 +27,13 @@ def main():
     print("| --- |" + " --- |" * len(names))
     for method in pvenvmap.METHODS:
         cells = []
-        for camera in CAMERAS:
-            pl, reflector = room_plotter(method=method)
+        for camera in scenes.ROOM_CAMERAS:
+            pl = pv.Plotter(off_screen=True, window_size=(regimes.ROOM_WINDOW,) * 2)
+            reflector = regimes.add_room_mirror(pl, method=method)
             pl.camera_position = camera
-            image = frame(pl)
-            fraction, pred = match_fraction(pl, reflector, image)
-            shown = roomcheck.classify(image, scenes.WALL_COLORS)
+            image = pl.screenshot()
+            fraction, pred = regimes.room_match(pl, reflector, image)
+            shown = room.classify(image, scenes.WALL_COLORS)
             every = float(np.mean(shown[pred.reflector] == pred.wall[pred.reflector]))
             pl.close()
             cells.append(f"{fraction:.2%} / {every:.2%}")

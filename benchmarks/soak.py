@@ -29,7 +29,7 @@ import numpy as np
 import pyvista as pv
 
 import pvenvmap
-from pvenvmap.gl import gl_errors
+from pvenvmap.render.framebuffers import gl_errors
 
 PHASES = ("still", "orbit", "cycles", "cycles_unrendered")
 

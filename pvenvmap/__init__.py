@@ -9,12 +9,20 @@
 >>> _ = pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
 >>> image = pl.screenshot()
 >>> pl.close()
+
+The package's parts: :mod:`pvenvmap.geometry` (pure numpy: cube faces,
+sphere-map coordinates, the disc mesh, sizing), :mod:`pvenvmap.render`
+(VTK/OpenGL plumbing), :mod:`pvenvmap.methods` (one class per reflection
+method, registered by name), :mod:`pvenvmap.truth` (the ray-traced reference
+and the error metrics) and :mod:`pvenvmap.tools` (benchmark, chart, command
+line, built-in scenes).
 """
 
 from __future__ import annotations
 
 from .diagnostics import ReflectionAccuracyWarning
-from .options import METHODS, ReflectionOptions, parse_options
+from .methods import METHODS
+from .options import ReflectionOptions, parse_options
 from .plotter import Reflections, disable, enable
 from .reflector import DynamicReflection
 

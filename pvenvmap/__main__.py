@@ -1,6 +1,6 @@
 """``python -m pvenvmap``: the ``pvenvmap`` command."""
 
-from pvenvmap.cli import main
+from pvenvmap.tools.cli import main
 
 if __name__ == "__main__":
     raise SystemExit(main())

@@ -1,7 +1,10 @@
-"""Where an environment map cannot be right, and the warnings that say so.
+"""The warnings pvenvmap gives where a reflection is known to be wrong.
 
-Every check here is pure numpy (and trimesh for the self-visibility rays).
-The thresholds come from the failure-regime study (docs/accuracy.md).
+:class:`ReflectionAccuracyWarning` is raised once per cause and reflector:
+an object near the reflector (no parallax), the camera inside the
+reflector, a concave reflector (it would see itself).  :class:`SceneChecks`
+decides when each check must run again; the geometry behind them is pure
+numpy, in :mod:`pvenvmap.geometry.shape`.
 """
 
 from __future__ import annotations
@@ -9,152 +12,32 @@ from __future__ import annotations
 import contextlib
 import sys
 import warnings
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-NEAR_RATIO = 2.0
-"""An object whose surface comes within this many reflector radii of the
-centroid shows with a visible parallax error.  Measured (docs/accuracy.md):
-13% wrong pixels at 1.5 radii, 7% at 3, against a 5% floor at 8 radii."""
+from .geometry import shape
+from .render import vtk_data
 
+if TYPE_CHECKING:
+    from collections.abc import Sequence
 
-CONCAVE_FRACTION = 0.02
-"""A reflector whose sampled mirror rays hit itself more often than this is
-reported as concave."""
-
-ENCLOSED_FRACTION = 0.9
-"""A side of an open surface whose mirror rays almost all hit the surface
-again is an inside that no camera outside can see (a sphere with a hole, a
-scanned model open at its base); it is left out of the concavity check."""
+    from vtkmodules.vtkCommonDataModel import vtkDataSet
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkProp3D, vtkRenderer
 
 
 class ReflectionAccuracyWarning(UserWarning):
-    """A reflection is drawn, but the scene is one where the method is known to err."""
-
-
-def bounds_distance(point, bounds) -> float:
-    """Distance from ``point`` to an axis-aligned box (0 inside; inf if empty)."""
-    c = np.asarray(point, dtype=float)
-    lo, hi = np.array(bounds[0::2], float), np.array(bounds[1::2], float)
-    if not np.all(np.isfinite(lo)) or np.any(lo > hi):
-        return np.inf
-    return float(np.linalg.norm(np.clip(c, lo, hi) - c))
-
-
-def self_visibility(
-    vertices, faces, normals, *, closed: bool, samples: int = 400, seed: int = 0, cast=None
-) -> float:
-    """Fraction of mirror rays off the surface that hit the surface again.
-
-    A convex reflector scores 0; a concave one (a bowl, a torus's inner
-    side) sees itself, which an environment map captured with the reflector
-    hidden cannot show.
-
-    Parameters
-    ----------
-    vertices : (v, 3) float
-    faces : (f, 3) int
-    normals : (v, 3) float
-        Outward normals.
-    closed : bool
-        A closed surface is seen from outside only; an open shell (a bowl)
-        from both sides, so rays leave along both.
-    samples : int
-    seed : int
-    cast : callable, optional
-        ``cast(origins, directions) -> (n,) bool``: whether each ray hits the
-        surface.  Defaults to trimesh (:mod:`pvenvmap.raycast`); the renderer
-        passes VTK's cell locator, which needs no extra import.
-
-    Returns
-    -------
-    float
-    """
-    vertices = np.asarray(vertices, float)
-    normals = np.asarray(normals, float)
-    if len(vertices) == 0:
-        return 0.0
-    if cast is None:
-        from . import raycast  # trimesh: imported on first use, not with pvenvmap
-
-        mesh = raycast.make_mesh(vertices, faces)
-
-        def cast(o, d):
-            return raycast.first_hits(mesh, o, d).hit
-
-    # Evenly spaced vertices and a fixed hash for the tilts: deterministic, and
-    # numpy.random (16 ms to import) stays off the first frame.
-    pick = np.unique(np.linspace(0, len(vertices) - 1, min(samples, len(vertices))).astype(int))
-    n, pick = _unit_rows(normals[pick], pick)  # degenerate triangles leave zero normals
-    if len(pick) == 0:
-        return 0.0
-    scale = float(np.linalg.norm(vertices.max(axis=0) - vertices.min(axis=0)))
-    fractions = []
-    for sign in (1.0,) if closed else (1.0, -1.0):
-        origins = vertices[pick] + sign * n * 1e-4 * scale
-        directions = sign * n
-        # cast along directions spread around the normal, as reflections are
-        k = np.arange(directions.size, dtype=float).reshape(directions.shape) + seed + sign
-        tilt = (np.modf(np.sin(k * 12.9898) * 43758.5453)[0]) * 0.5
-        directions = (
-            directions + tilt - np.sum(tilt * directions, axis=1, keepdims=True) * directions
-        )
-        directions, keep = _unit_rows(directions, np.arange(len(directions)))
-        fractions.append(float(np.mean(cast(origins[keep], directions))) if len(keep) else 0.0)
-    if not closed:
-        # An open surface is seen from both sides unless one side is an inside.
-        seen_sides = [f for f in fractions if f <= ENCLOSED_FRACTION]
-        return float(np.mean(seen_sides)) if seen_sides else 0.0
-    return fractions[0]
-
-
-def _unit_rows(vectors, index):
-    """The rows of ``vectors`` of non-zero finite length, normalised, and their ``index``."""
-    length = np.linalg.norm(vectors, axis=1)
-    ok = np.isfinite(length) & (length > 1e-12)
-    return vectors[ok] / length[ok, None], np.asarray(index)[ok]
-
-
-def tangent_plane_score(points, normals, *, closed: bool) -> float:
-    """How far a sampled surface is from convex: a cheap pre-test for :func:`self_visibility`.
-
-    On a convex surface every point lies behind every other point's tangent
-    plane.  The score is the largest height of a sample point in front of
-    another's tangent plane, over the sample's extent: 0 for a convex
-    surface, growing as it folds.  An open surface is scored from both
-    sides, since both can be seen.  The cost is that of the sample, not of
-    the mesh.
-
-    Parameters
-    ----------
-    points : (s, 3) float
-    normals : (s, 3) float
-    closed : bool
-
-    Returns
-    -------
-    float
+    """A reflection is drawn, but the scene is one where the method is known to err.
 
     Examples
     --------
-    >>> import numpy as np
-    >>> from pvenvmap.diagnostics import tangent_plane_score
-    >>> t = np.linspace(0, 2 * np.pi, 12, endpoint=False)
-    >>> circle = np.column_stack([np.cos(t), np.sin(t), 0 * t])
-    >>> round(tangent_plane_score(circle, circle, closed=True), 6)
-    0.0
-    >>> round(tangent_plane_score(circle, circle, closed=False), 6)  # its inside
-    0.707107
+    Silence it for one block (the benchmarks measure these scenes on purpose):
+
+    >>> import warnings
+    >>> import pvenvmap
+    >>> with warnings.catch_warnings():
+    ...     warnings.filterwarnings("ignore", category=pvenvmap.ReflectionAccuracyWarning)
     """
-    points = np.asarray(points, float)
-    normals, index = _unit_rows(np.asarray(normals, float), np.arange(len(points)))
-    if len(index) < 2:
-        return 0.0
-    extent = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0))) or 1.0
-    # heights[i, j]: how far point j stands in front of point i's tangent plane
-    heights = normals @ points.T - np.sum(normals * points[index], axis=1)[:, None]
-    worst = max(float(np.max(heights)), 0.0 if closed else float(-np.min(heights)))
-    return max(worst, 0.0) / extent
 
 
 def user_stacklevel() -> int:
@@ -179,3 +62,181 @@ def quiet_accuracy_warnings():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ReflectionAccuracyWarning)
         yield
+
+
+class SceneChecks:
+    """The accuracy checks of one reflector, each warning once per cause.
+
+    Parameters
+    ----------
+    renderer : vtkRenderer
+    actor : vtkActor
+        The reflector.
+    """
+
+    def __init__(self, renderer: vtkRenderer, actor: vtkActor) -> None:
+        self.renderer = renderer
+        self.actor = actor
+        self.warned: set[str] = set()
+        self._shape = ShapeCheck()
+
+    def check_scene(self, props: Sequence[vtkProp3D], centroid: np.ndarray, radius: float) -> None:
+        """Warn where the scene around the reflector defeats an environment map."""
+        near = shape.NEAR_RATIO * radius
+        ratio = np.inf
+        for prop in props:
+            if shape.bounds_distance(centroid, prop.GetBounds()) >= near:
+                continue
+            ratio = min(ratio, _surface_distance(prop, centroid) / radius)
+        if ratio < shape.NEAR_RATIO:
+            self.warn_once(
+                "near",
+                f"an object is {ratio:.2f} reflector radii from the reflector's centroid: an "
+                "environment map shows it without parallax, so its reflection is misplaced "
+                "(see docs/accuracy.md, 'objects near the reflector')",
+            )
+        camera = np.asarray(self.renderer.GetActiveCamera().GetPosition())
+        if np.linalg.norm(camera - centroid) < radius:
+            self.warn_once(
+                "camera",
+                "the camera is inside the reflector's bounding sphere: the reflection of a "
+                "surface seen from inside is not meaningful",
+            )
+
+    def check_shape_if_changed(self, data: vtkDataSet) -> None:
+        """Run :meth:`check_shape` if the reflector's shape changed enough to matter."""
+        if "concave" in self.warned or data is None or data.GetNumberOfPoints() == 0:
+            return
+        if self._shape.needs_full_check(data):
+            self.check_shape()
+            self._shape.record(data)
+
+    def check_shape(self) -> None:
+        """Warn if the reflector is concave (it would see itself)."""
+        surface = vtk_data.world_surface(self.actor)
+        # Cast about the reflector's own centre: far from the origin, world
+        # coordinates leave too few digits for the rays' start offset.
+        surface.points = surface.points - np.asarray(surface.center)
+        seen = shape.self_visibility(
+            surface.points,
+            surface.point_data["Normals"],
+            closed=surface.n_open_edges == 0,
+            cast=vtk_data.ray_caster(surface),
+        )
+        if seen > shape.CONCAVE_FRACTION:
+            self.warn_once(
+                "concave",
+                f"the reflector is concave ({seen:.0%} of sampled mirror rays hit it again): "
+                "an environment map cannot show its self-reflections",
+            )
+
+    def warn_once(self, cause: str, message: str) -> None:
+        """Warn with :class:`ReflectionAccuracyWarning` unless ``cause`` has been."""
+        if cause not in self.warned:
+            self.warned.add(cause)
+            warnings.warn(message, ReflectionAccuracyWarning, stacklevel=user_stacklevel())
+
+
+class ShapeCheck:
+    """When the concavity check must run again, at a cost independent of the mesh.
+
+    The full check casts rays against the whole surface.  A change of the
+    surface's topology runs it again; a change of its points alone (a
+    deformation) first scores a fixed sample of vertices and their normals
+    with :func:`pvenvmap.geometry.shape.tangent_plane_score`, and repeats the
+    full check only if the surface has folded markedly further than when it
+    was last checked.
+    """
+
+    GROWTH = 1.5
+    """Score growth over the last full check's that calls for another."""
+
+    FLOOR = 1e-3
+    """Scores below this (of the sample's extent) count as convex."""
+
+    def __init__(self) -> None:
+        self._topology = None
+        self._data_mtime = -1
+        self._closed = True
+        self._sample = np.zeros(0, dtype=int)
+        self._score = 0.0
+
+    @staticmethod
+    def _topology_key(data: vtkDataSet):
+        # By content, not MTime: a pipeline (PyVista's smooth shading) builds
+        # new cell arrays on every update even when only the points moved.
+        # A fixed sample of the connectivity keeps the key's cost constant.
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+
+        key = [data.GetClassName(), data.GetNumberOfPoints(), data.GetNumberOfCells()]
+        if data.IsA("vtkPolyData"):
+            for cells in (data.GetPolys(), data.GetStrips()):
+                ids = vtk_to_numpy(cells.GetConnectivityArray())
+                pick = np.linspace(0, len(ids) - 1, min(64, len(ids))).astype(int)
+                key.append((len(ids), ids[pick].tobytes()))
+        else:
+            key.append(data.GetMTime())
+        return tuple(key)
+
+    def needs_full_check(self, data: vtkDataSet) -> bool:
+        if data.GetMTime() == self._data_mtime:
+            return False
+        if self._topology_key(data) != self._topology:
+            return True
+        score = self._sample_score(data)
+        if score is None:
+            return True
+        self._data_mtime = data.GetMTime()
+        return score > max(self.GROWTH * self._score, self.FLOOR)
+
+    def record(self, data: vtkDataSet) -> None:
+        """Remember the shape a full check has just judged."""
+        self._topology = self._topology_key(data)
+        self._data_mtime = data.GetMTime()
+        n = data.GetNumberOfPoints()
+        self._sample = np.unique(np.linspace(0, n - 1, min(200, n)).astype(int))
+        self._closed = _is_closed(data)
+        self._score = self._sample_score(data) or 0.0
+
+    def _sample_score(self, data: vtkDataSet) -> float | None:
+        points, normals = _sampled_points_and_normals(data, self._sample)
+        if normals is None:
+            return None
+        return shape.tangent_plane_score(points, normals, closed=self._closed)
+
+
+def _is_closed(data: vtkDataSet) -> bool:
+    import pyvista as pv
+
+    mesh = pv.wrap(data)
+    surface = mesh if isinstance(mesh, pv.PolyData) else mesh.extract_surface()
+    return surface.n_open_edges == 0
+
+
+def _sampled_points_and_normals(data: vtkDataSet, sample):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    normals = data.GetPointData().GetNormals()
+    if normals is None or data.GetPoints() is None:
+        return None, None
+    points = vtk_to_numpy(data.GetPoints().GetData())
+    return points[sample].astype(float), vtk_to_numpy(normals)[sample].astype(float)
+
+
+def _surface_distance(prop: vtkProp3D, point) -> float:
+    """Distance from a world point to an actor's surface (vtkCellLocator)."""
+    from .render import vtk_classes as vtk
+
+    data = prop.GetMapper().GetInput() if prop.IsA("vtkActor") and prop.GetMapper() else None
+    if data is None or data.GetNumberOfCells() == 0:
+        return shape.bounds_distance(point, prop.GetBounds())
+    matrix = vtk_data.matrix_to_numpy(prop.GetMatrix())
+    inverse = np.linalg.inv(matrix)
+    local = inverse[:3, :3] @ np.asarray(point, float) + inverse[:3, 3]
+    locator = vtk.vtkCellLocator()
+    locator.SetDataSet(data)
+    locator.BuildLocator()
+    closest = [0.0, 0.0, 0.0]
+    locator.FindClosestPoint(list(local), closest, vtk.mutable(0), vtk.mutable(0), vtk.mutable(0.0))
+    world = matrix[:3, :3] @ np.asarray(closest) + matrix[:3, 3]
+    return float(np.linalg.norm(world - point))

@@ -5,12 +5,8 @@ from __future__ import annotations
 import dataclasses
 from typing import Any
 
-from .spheremap import auto_subdivisions
+from . import methods
 
-METHODS = ("spheremap", "spheremap_vertex", "cubemap", "pbr_static")
-"""Reflection methods; the first is the default (the seed's, per fragment)."""
-
-VIEW_DEPENDENT_METHODS = ("spheremap", "spheremap_vertex")
 UPDATE_POLICIES = ("auto", "always", "once", "manual")
 
 MIN_RESOLUTION = 8
@@ -52,16 +48,37 @@ class ReflectionOptions:
     decimate : bool, default: True
         In the capture, draw environment actors that carry far more
         triangles than a face can show as cached decimated proxies, and skip
-        actors under a pixel (:mod:`pvenvmap.proxies`).
+        actors under a pixel (:mod:`pvenvmap.render.proxies`).
     subdivisions : int or "auto", default: "auto"
         Quads along each cube-face edge of the disc mesh.  The disc's linear
         interpolation errs by at most about 0.23 degrees below 150 degrees
         from the view axis at 32, 0.9 at 16 (error falls as 1/n^2).
         ``"auto"`` picks the coarsest mesh whose error stays under half a
         texel of the face or of the sphere map, whichever is coarser
-        (:func:`pvenvmap.spheremap.auto_subdivisions`: 17 for 64-px faces,
+        (:func:`pvenvmap.geometry.sizing.auto_subdivisions`: 17 for 64-px faces,
         33 for 256, 46 for 512; 23 for 256-px faces shown through a 256-px
         map).
+
+    Examples
+    --------
+    >>> import pyvista as pv
+    >>> import pvenvmap
+    >>> options = pvenvmap.ReflectionOptions(method="cubemap", resolution=128)
+    >>> options.update, options.faces_per_frame
+    ('auto', 6)
+    >>> pl = pv.Plotter(off_screen=True)
+    >>> _ = pl.add_mesh(pv.Cube(center=(3, 0, 0)), color="red")
+    >>> mirror = pl.add_mesh(pv.Sphere(), dynamic_reflection=options)
+    >>> pl.reflections[mirror].options.resolution
+    128
+    >>> pl.close()
+
+    A bad value is refused with a message that names it:
+
+    >>> pvenvmap.ReflectionOptions(resolution=3)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: dynamic_reflection option 'resolution' must be an int from 8 to 4096 ..., got 3
     """
 
     method: str = "spheremap"
@@ -74,7 +91,7 @@ class ReflectionOptions:
     subdivisions: int | str = "auto"
 
     def __post_init__(self) -> None:
-        _check_choice("method", self.method, METHODS)
+        _check_choice("method", self.method, methods.names())
         _check_choice("update", self.update, UPDATE_POLICIES)
         if self.resolution != "auto":
             _check_int(
@@ -99,17 +116,6 @@ class ReflectionOptions:
                     f"dynamic_reflection option {name!r} must be a bool, "
                     f"got {type(getattr(self, name)).__name__}"
                 )
-
-    def subdivisions_for(self, face_size: int, map_size: int | None = None) -> int:
-        """Disc-mesh subdivisions for these face and sphere-map sizes (pixels)."""
-        if self.subdivisions == "auto":
-            return auto_subdivisions(face_size, map_size)
-        return int(self.subdivisions)
-
-    @property
-    def view_dependent(self) -> bool:
-        """Whether the map must be recaptured when the camera turns."""
-        return self.method in VIEW_DEPENDENT_METHODS
 
 
 def _check_choice(name: str, value: Any, allowed) -> None:

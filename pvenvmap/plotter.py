@@ -13,7 +13,7 @@ import functools
 import inspect
 import warnings
 import weakref
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import pyvista as pv
 from pyvista.plotting.plotter import BasePlotter
@@ -22,7 +22,11 @@ from pyvista.plotting.renderer import Renderer
 from . import diagnostics
 from .options import ReflectionOptions, parse_options
 from .reflector import DynamicReflection
-from .vtkutil import eye_to_world, surface_cell_count
+from .render.vtk_data import eye_to_world, surface_cell_count
+
+if TYPE_CHECKING:
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
+
 
 _PATCH_MARK = "__pvenvmap_original__"
 
@@ -64,14 +68,16 @@ class Reflections:
     >>> pl.close()
     """
 
-    def __init__(self, plotter) -> None:
+    def __init__(self, plotter: pv.Plotter) -> None:
         self._plotter = plotter
         self._items: dict[int, DynamicReflection] = {}
         self._observers: dict[int, tuple[Any, int]] = {}
         self._faults: dict[int, tuple[str, Any]] = {}
         _REGISTRIES.add(self)
 
-    def add(self, actor, options: Any = True, *, renderer=None) -> DynamicReflection:
+    def add(
+        self, actor: vtkActor, options: Any = True, *, renderer: vtkRenderer | None = None
+    ) -> DynamicReflection:
         """Give ``actor`` a dynamic reflection.
 
         Parameters
@@ -92,11 +98,6 @@ class Reflections:
             Bad options, or an actor that cannot be a mirror (see
             docs/reliability.md); the actor is then left as it was.
         """
-        return self._add(actor, options, renderer=renderer, implementation=DynamicReflection)
-
-    def _add(self, actor, options, *, renderer, implementation) -> DynamicReflection:
-        """:meth:`add` with the class that does the work (the benchmark passes
-        its CPU-readback baseline)."""
         parsed = parse_options(options)
         if parsed is None:
             raise ValueError("Reflections.add needs options that enable a reflection, got False")
@@ -105,7 +106,7 @@ class Reflections:
             raise ValueError("the actor must be added to the renderer before it can reflect")
         self._prune()
         self.remove(actor)
-        reflection = implementation(renderer, actor, parsed)
+        reflection = DynamicReflection(renderer, actor, parsed)
         self._items[id(actor)] = reflection
         key = id(renderer)
         if key not in self._observers:
@@ -113,7 +114,7 @@ class Reflections:
             self._observers[key] = (renderer, tag)
         return reflection
 
-    def remove(self, actor) -> None:
+    def remove(self, actor: vtkActor) -> None:
         """Stop reflecting on ``actor`` and release what it made."""
         reflection = self._items.pop(id(actor), None)
         self._faults.pop(id(actor), None)
@@ -141,7 +142,7 @@ class Reflections:
                 renderer, tag = self._observers.pop(key)
                 renderer.RemoveObserver(tag)
 
-    def _on_render(self, renderer, _obj=None, _event=None) -> None:
+    def _on_render(self, renderer: vtkRenderer, _obj=None, _event=None) -> None:
         self._prune()
         mine = [r for r in self._items.values() if r.renderer is renderer]
         for reflection in mine:
@@ -179,11 +180,11 @@ class Reflections:
         names = {id(r.actor): _actor_name(r.actor) for r in self._items.values()}
         return {names[k]: message for k, (message, _) in self._faults.items() if k in names}
 
-    def __getitem__(self, actor) -> DynamicReflection:
+    def __getitem__(self, actor: vtkActor) -> DynamicReflection:
         self._prune()
         return self._items[id(actor)]
 
-    def __contains__(self, actor) -> bool:
+    def __contains__(self, actor: vtkActor) -> bool:
         self._prune()
         return id(actor) in self._items
 
@@ -228,12 +229,12 @@ def _patched_doc(doc: str | None) -> str | None:
     return doc + "\n" + _PARAMETER_DOC
 
 
-def _actor_name(actor) -> str:
+def _actor_name(actor: vtkActor) -> str:
     name = getattr(actor, "name", None)
     return f"actor {name!r}" if name else f"actor {actor.GetClassName()} at {hex(id(actor))}"
 
 
-def check_mesh(mesh) -> None:
+def check_mesh(mesh: Any) -> None:
     """Refuse, before anything is added, a mesh that cannot be a mirror.
 
     Parameters
@@ -321,14 +322,14 @@ def enable() -> None:
 class _PlotterState:
     """What ``add_mesh`` changes besides adding the actor, to undo a refused one."""
 
-    def __init__(self, plotter) -> None:
+    def __init__(self, plotter: pv.Plotter) -> None:
         self.plotter = plotter
         self.renderer = plotter.renderer
         self.camera_set = self.renderer.camera_set
         self.camera = self.renderer.camera.copy()
         self.bars = set(plotter.scalar_bars.keys())
 
-    def restore(self, actor) -> None:
+    def restore(self, actor: vtkActor) -> None:
         self.renderer.remove_actor(actor, reset_camera=False, render=False)
         for title in set(self.plotter.scalar_bars.keys()) - self.bars:
             self.plotter.remove_scalar_bar(title, render=False)

@@ -64,7 +64,7 @@ def test_bad_options_raise_naming_the_option(value, error, match):
 def test_options_forms():
     assert parse_options(True) == ReflectionOptions()
     assert parse_options(False) is None
-    assert parse_options({"method": "cubemap"}).view_dependent is False
+    assert parse_options({"method": "cubemap"}).method == "cubemap"
     options = ReflectionOptions(resolution=64)
     assert parse_options(options) is options
 
@@ -81,12 +81,12 @@ def test_remove_actor_and_close_release_everything():
     actor = pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
     pl.screenshot()
     reflection = pl.reflections[actor]
-    assert reflection.capture.atlas.size != (0, 0)
+    assert set(reflection.images()) == {"atlas", "sphere_map"}
     assert actor.GetShaderProperty().GetNumberOfShaderReplacements() > 0
     assert pl.renderer.HasObserver("StartEvent")
     pl.remove_actor(actor)
     assert actor not in pl.reflections
-    assert reflection.capture.atlas.size == (0, 0)
+    assert reflection.images() == {}
     assert actor.GetShaderProperty().GetNumberOfShaderReplacements() == 0
     assert not pl.renderer.HasObserver("StartEvent")
     pl.render()  # still renders fine without it
@@ -96,7 +96,7 @@ def test_remove_actor_and_close_release_everything():
     pl.screenshot()
     kept = pl.reflections[other]
     pl.close()
-    assert kept.capture.atlas.size == (0, 0)
+    assert kept.images() == {}
     assert other.GetShaderProperty().GetNumberOfShaderReplacements() == 0
 
 
@@ -133,20 +133,20 @@ def test_time_slicing_spreads_faces_over_frames(plotter):
     plotter.screenshot()
     reflection = plotter.reflections[actor]
     # the first map is made whole: until then there is none to show
-    assert reflection.capture.faces_rendered == 6 and reflection.captures == 1
+    assert reflection.faces_rendered == 6 and reflection.captures == 1
     plotter.render()
-    assert reflection.capture.faces_rendered == 8 and reflection.captures == 1
+    assert reflection.faces_rendered == 8 and reflection.captures == 1
     plotter.render()
     plotter.render()
-    assert reflection.capture.faces_rendered == 12 and reflection.captures == 2
+    assert reflection.faces_rendered == 12 and reflection.captures == 2
 
 
 def test_faces_larger_than_the_window_render_at_the_size_asked(recwarn):
     pl = pv.Plotter(off_screen=True, window_size=(100, 80))
     actor = pl.add_mesh(pv.Sphere(), dynamic_reflection={"resolution": 512})
     pl.screenshot()
-    capture = pl.reflections[actor].capture
-    assert capture.face_size == 512 and capture.atlas.size == (1536, 1024)
+    reflection = pl.reflections[actor]
+    assert reflection.face_size == 512 and reflection.images()["atlas"].shape == (1024, 1536, 3)
     assert not recwarn.list
     pl.close()
 
@@ -166,8 +166,7 @@ def test_subclasses_and_subplots():
     assert reflection.renderer is pl.renderers[1]
     assert reflection.captures == 1
     # the left subplot's cone is not in the right subplot's reflection
-    props = reflection.capture.renderers[0].GetViewProps()
-    assert props.GetNumberOfItems() == 1
+    assert len(reflection.drawn_props) == 1
     assert image.shape == (120, 240, 3)
     pl.close()
 
@@ -199,12 +198,11 @@ def test_an_error_while_rendering_is_reported_once_and_the_reflection_recovers(m
     pl.close()
 
 
-def test_reflectors_in_two_subplots_each_capture_their_own_renderer():
-    from pvenvmap import scenes
+def test_reflectors_in_two_subplots_each_capture_their_own_renderer(room, make_plotter):
+    from pvenvmap.tools import scenes
 
-    from .test_render_room import HALF, SIZE, match_fraction
-
-    pl = pv.Plotter(off_screen=True, shape=(1, 2), window_size=(2 * SIZE, SIZE))
+    SIZE, HALF = room.size, room.half
+    pl = make_plotter(shape=(1, 2), window_size=(2 * SIZE, SIZE))
     pl.background_color = (0.0, 0.0, 0.0)
     actors = []
     for column, method in enumerate(("spheremap", "cubemap")):
@@ -219,7 +217,7 @@ def test_reflectors_in_two_subplots_each_capture_their_own_renderer():
     for column, actor in enumerate(actors):
         pl.subplot(0, column)
         half = image[:, column * SIZE : (column + 1) * SIZE]
-        fraction, _ = match_fraction(pl, actor, image=half)
+        fraction, _ = room.match(pl, actor, image=half)
         assert fraction > 0.985
     pl.close()
 
@@ -235,7 +233,7 @@ def test_reflectors_in_two_subplots_each_capture_their_own_renderer():
     ],
 )
 def test_the_command_line_refuses_bad_arguments_before_doing_any_work(argv, message, capsys):
-    from pvenvmap.cli import main
+    from pvenvmap.tools.cli import main
 
     with pytest.raises(SystemExit) as exit_info:
         main(argv)

@@ -15,7 +15,7 @@ import pyvista as pv
 import vtk
 
 import pvenvmap
-from pvenvmap.options import METHODS
+from pvenvmap.methods import METHODS
 
 SIZE = 160
 BACKGROUND = (0.1, 0.55, 0.25)
@@ -339,7 +339,7 @@ def test_a_flat_face_reflects_like_a_flat_mirror(shading):
     face = image[40:120, 40:120].reshape(-1, 3)
     assert np.abs(face - face.mean(axis=0)).max() < 4
     assert face.mean(axis=0)[0] > 150  # and that colour is the red sphere's
-    assert pl.reflections[box]._variant.point_normals is shading.get("smooth_shading", True)
+    assert pl.reflections[box].method.variant.point_normals is shading.get("smooth_shading", True)
     pl.close()
 
 
@@ -375,9 +375,9 @@ def test_a_deformed_reflector_is_not_rechecked_for_concavity_while_it_stays_conv
     actor = pl.add_mesh(mesh, dynamic_reflection=True)
     reflection = pl.reflections[actor]
     checks = []
-    full_check = type(reflection).check_shape
+    full_check = type(reflection.checks).check_shape
     monkeypatch.setattr(
-        type(reflection), "check_shape", lambda self: checks.append(1) or full_check(self)
+        type(reflection.checks), "check_shape", lambda self: checks.append(1) or full_check(self)
     )
     original = mesh.points.copy()
     for step in range(5):  # a breathing sphere: convex throughout

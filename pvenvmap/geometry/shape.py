@@ -1,0 +1,145 @@
+"""Where a reflector's own shape defeats an environment map (pure numpy, no VTK).
+
+An environment map is captured with the reflector hidden, so a surface that
+can see itself (a bowl, a torus's inner side) cannot show its own
+reflection; objects near the reflector show without parallax.  The
+thresholds come from the failure-regime study (docs/accuracy.md); the
+warnings that use them are in :mod:`pvenvmap.diagnostics`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+NEAR_RATIO = 2.0
+"""An object whose surface comes within this many reflector radii of the
+centroid shows with a visible parallax error.  Measured (docs/accuracy.md):
+13% wrong pixels at 1.5 radii, 7% at 3, against a 5% floor at 8 radii."""
+
+
+CONCAVE_FRACTION = 0.02
+"""A reflector whose sampled mirror rays hit itself more often than this is
+reported as concave."""
+
+ENCLOSED_FRACTION = 0.9
+"""A side of an open surface whose mirror rays almost all hit the surface
+again is an inside that no camera outside can see (a sphere with a hole, a
+scanned model open at its base); it is left out of the concavity check."""
+
+
+def bounds_distance(point, bounds) -> float:
+    """Distance from ``point`` to an axis-aligned box (0 inside; inf if empty)."""
+    c = np.asarray(point, dtype=float)
+    lo, hi = np.array(bounds[0::2], float), np.array(bounds[1::2], float)
+    if not np.all(np.isfinite(lo)) or np.any(lo > hi):
+        return np.inf
+    return float(np.linalg.norm(np.clip(c, lo, hi) - c))
+
+
+def self_visibility(
+    vertices, normals, *, closed: bool, cast, samples: int = 400, seed: int = 0
+) -> float:
+    """Fraction of mirror rays off the surface that hit the surface again.
+
+    A convex reflector scores 0; a concave one (a bowl, a torus's inner
+    side) sees itself, which an environment map captured with the reflector
+    hidden cannot show.
+
+    Parameters
+    ----------
+    vertices : (v, 3) float
+    normals : (v, 3) float
+        Outward normals.
+    closed : bool
+        A closed surface is seen from outside only; an open shell (a bowl)
+        from both sides, so rays leave along both.
+    cast : callable
+        ``cast(origins, directions) -> (n,) bool``: whether each ray hits the
+        surface (the renderer passes VTK's cell locator,
+        :func:`pvenvmap.render.vtk_data.ray_caster`).
+    samples : int, default: 400
+        Vertices sampled.
+    seed : int, default: 0
+        Varies the tilts of the rays about the normals.
+
+    Returns
+    -------
+    float
+    """
+    vertices = np.asarray(vertices, float)
+    normals = np.asarray(normals, float)
+    if len(vertices) == 0:
+        return 0.0
+    # Evenly spaced vertices and a fixed hash for the tilts: deterministic, and
+    # numpy.random (16 ms to import) stays off the first frame.
+    pick = np.unique(np.linspace(0, len(vertices) - 1, min(samples, len(vertices))).astype(int))
+    n, pick = _unit_rows(normals[pick], pick)  # degenerate triangles leave zero normals
+    if len(pick) == 0:
+        return 0.0
+    scale = float(np.linalg.norm(vertices.max(axis=0) - vertices.min(axis=0)))
+    fractions = []
+    for sign in (1.0,) if closed else (1.0, -1.0):
+        origins = vertices[pick] + sign * n * 1e-4 * scale
+        directions = sign * n
+        # cast along directions spread around the normal, as reflections are
+        k = np.arange(directions.size, dtype=float).reshape(directions.shape) + seed + sign
+        tilt = (np.modf(np.sin(k * 12.9898) * 43758.5453)[0]) * 0.5
+        directions = (
+            directions + tilt - np.sum(tilt * directions, axis=1, keepdims=True) * directions
+        )
+        directions, keep = _unit_rows(directions, np.arange(len(directions)))
+        fractions.append(float(np.mean(cast(origins[keep], directions))) if len(keep) else 0.0)
+    if not closed:
+        # An open surface is seen from both sides unless one side is an inside.
+        seen_sides = [f for f in fractions if f <= ENCLOSED_FRACTION]
+        return float(np.mean(seen_sides)) if seen_sides else 0.0
+    return fractions[0]
+
+
+def _unit_rows(vectors, index):
+    """The rows of ``vectors`` of non-zero finite length, normalised, and their ``index``."""
+    length = np.linalg.norm(vectors, axis=1)
+    ok = np.isfinite(length) & (length > 1e-12)
+    return vectors[ok] / length[ok, None], np.asarray(index)[ok]
+
+
+def tangent_plane_score(points, normals, *, closed: bool) -> float:
+    """How far a sampled surface is from convex: a cheap pre-test for :func:`self_visibility`.
+
+    On a convex surface every point lies behind every other point's tangent
+    plane.  The score is the largest height of a sample point in front of
+    another's tangent plane, over the sample's extent: 0 for a convex
+    surface, growing as it folds.  An open surface is scored from both
+    sides, since both can be seen.  The cost is that of the sample, not of
+    the mesh.
+
+    Parameters
+    ----------
+    points : (s, 3) float
+    normals : (s, 3) float
+    closed : bool
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from pvenvmap.geometry.shape import tangent_plane_score
+    >>> t = np.linspace(0, 2 * np.pi, 12, endpoint=False)
+    >>> circle = np.column_stack([np.cos(t), np.sin(t), 0 * t])
+    >>> round(tangent_plane_score(circle, circle, closed=True), 6)
+    0.0
+    >>> round(tangent_plane_score(circle, circle, closed=False), 6)  # its inside
+    0.707107
+    """
+    points = np.asarray(points, float)
+    normals, index = _unit_rows(np.asarray(normals, float), np.arange(len(points)))
+    if len(index) < 2:
+        return 0.0
+    extent = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0))) or 1.0
+    # heights[i, j]: how far point j stands in front of point i's tangent plane
+    heights = normals @ points.T - np.sum(normals * points[index], axis=1)[:, None]
+    worst = max(float(np.max(heights)), 0.0 if closed else float(-np.min(heights)))
+    return max(worst, 0.0) / extent

@@ -1,0 +1,116 @@
+"""The six faces looked up per fragment with ``reflect()``: a cube map.
+
+Its faces are captured in world orientation, so turning the camera needs
+no recapture; the lookup rotates the eye-space reflection into the world.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, ClassVar
+
+import numpy as np
+
+from ..geometry import cube
+from ..render import surface_shader
+from ..render.framebuffers import QuadCopier, RenderTarget, saved_framebuffers
+from .base import CaptureJob
+from .cube_faces import CubeFacesMethod
+from .registry import register
+from .shaded import ShadedMethod
+
+if TYPE_CHECKING:
+    from collections.abc import Sequence
+
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer, vtkTexture
+
+    from ..options import ReflectionOptions
+    from ..render.surface_shader import ShaderVariant
+
+
+def _vec3_array(name: str, vectors) -> str:
+    items = ", ".join("vec3({:.1f}, {:.1f}, {:.1f})".format(*v) for v in vectors)
+    return f"const vec3 {name}[6] = vec3[6]({items});"
+
+
+def cube_lookup_glsl(frames=None) -> str:
+    """GLSL function ``pvenvmapCubeMap(vec3 d) -> vec2`` (atlas coordinates).
+
+    Generated from :func:`pvenvmap.geometry.cube.face_frames` so that the shader and
+    the numpy reference (:func:`pvenvmap.geometry.cube.direction_to_atlas`) share one
+    definition of the faces.
+    """
+    frames = cube.face_frames() if frames is None else frames
+    forwards = np.array([f.forward for f in frames])
+    slot = {}
+    for i, f in enumerate(forwards):
+        axis = int(np.argmax(np.abs(f)))
+        slot[(axis, f[axis] > 0)] = i
+    return f"""
+{_vec3_array("pvenvmapForward", forwards)}
+{_vec3_array("pvenvmapRight", [f.right for f in frames])}
+{_vec3_array("pvenvmapUp", [f.up for f in frames])}
+vec2 pvenvmapCubeMap(vec3 d)
+{{
+  vec3 a = abs(d);
+  int face;
+  if (a.z >= a.x && a.z >= a.y) face = d.z > 0.0 ? {slot[(2, True)]} : {slot[(2, False)]};
+  else if (a.x >= a.y) face = d.x > 0.0 ? {slot[(0, True)]} : {slot[(0, False)]};
+  else face = d.y > 0.0 ? {slot[(1, True)]} : {slot[(1, False)]};
+  float depth = dot(d, pvenvmapForward[face]);
+  vec2 ab = vec2(dot(d, pvenvmapRight[face]), dot(d, pvenvmapUp[face])) / depth;
+  vec2 local = 0.5 + 0.5 * ab / pvenvmapScale;
+  return vec2((float(face % 3) + local.x) / 3.0, (float(face / 3) + local.y) / 2.0);
+}}
+"""
+
+
+@register
+class CubeMapMethod(ShadedMethod, CubeFacesMethod):
+    """``method="cubemap"``: the atlas itself looked up per fragment; view-independent."""
+
+    name: ClassVar[str] = "cubemap"
+
+    def __init__(self, renderer: vtkRenderer, actor: vtkActor, options: ReflectionOptions) -> None:
+        super().__init__(renderer, actor, options)
+        # The atlas itself is where the faces render; a separate copy,
+        # refreshed when a capture completes, keeps a time-sliced update from
+        # showing half old, half new faces.
+        self.map_target = RenderTarget(self.window, depth=False)
+        self._copier = QuadCopier(self.window)
+
+    @classmethod
+    def lookup(cls, variant: ShaderVariant):
+        shade = surface_shader.shade(
+            "texture(pvenvmapTexture, pvenvmapCubeMap(pvenvmapR)).rgb", variant
+        )
+        return [
+            ("fragment", "//VTK::Light::Dec", "//VTK::Light::Dec\n" + cube_lookup_glsl()),
+            (
+                "fragment",
+                "//VTK::Light::Impl",
+                surface_shader.lighting(variant) + surface_shader.VIEW_AND_REFLECT + shade,
+            ),
+        ]
+
+    def map_texture(self) -> vtkTexture:
+        return self.map_target.texture
+
+    @property
+    def lookup_scale(self) -> float:
+        return self.capture.scale
+
+    def prepare(self, background: Sequence[float]) -> None:
+        if self.map_target.size == (0, 0):
+            self.map_target.ensure_size(1, 1)
+            self.map_target.clear(background)
+
+    def finish(self, job: CaptureJob) -> None:
+        atlas = self.capture.atlas
+        self.map_target.ensure_size(*atlas.size)
+        with saved_framebuffers(self.window):
+            self._copier.copy(atlas, self.map_target, (0, 0, *atlas.size))
+
+    def release(self) -> None:
+        super().release()
+        self.map_target.release()
+        self._copier.release()

@@ -1,0 +1,208 @@
+"""Stage 1: render the scene into six cube faces packed in a 2x3 atlas.
+
+Six ``vtkRenderer`` objects share the plotter's render window (and so its GL
+context and the actors' GPU buffers) without being added to it.  Each renders
+straight into its slot of the atlas framebuffer, its viewport set to the slot
+(:func:`pvenvmap.render.framebuffers.virtual_window` lets a viewport reach past the window's
+own size), so the faces are packed with no copy at all.  Rendering each face
+into its own framebuffer and copying it into the atlas cost 6-9 ms a frame at
+256 px with blits (llvmpipe must finish a face before it can copy it) and
+still 2-4 ms with drawn copies, against six face renders of about 50 ms.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..geometry import cube
+from . import vtk_classes as vtk
+from .framebuffers import RenderTarget, saved_framebuffers, virtual_window
+
+
+def _is_capturable(prop) -> bool:
+    # Screen-space props (text, scalar bars) and camera-bound axes would be
+    # drawn into every face; they are not part of the world.
+    if not isinstance(prop, vtk.vtkProp3D):
+        return False
+    return "Axes" not in prop.GetClassName()
+
+
+def scene_props(renderer, exclude=()) -> list:
+    """The visible world-space props of ``renderer`` other than ``exclude``."""
+    excluded = {id(p) for p in exclude}
+    props = renderer.GetViewProps()
+    out = []
+    for i in range(props.GetNumberOfItems()):
+        prop = props.GetItemAsObject(i)
+        if id(prop) in excluded or not prop.GetVisibility() or not _is_capturable(prop):
+            continue
+        out.append(prop)
+    return out
+
+
+def detach_props(renderer) -> None:
+    """Take every prop out of a capture renderer without releasing its GPU data.
+
+    ``vtkRenderer.RemoveViewProp`` (and ``RemoveAllViewProps``) also releases
+    the prop's graphics resources, as if it left the window: for a prop the
+    main view still draws, that frees its buffers and its textures (another
+    reflector's map among them) from under it.
+    """
+    props = renderer.GetViewProps()
+    for i in range(props.GetNumberOfItems()):
+        props.GetItemAsObject(i).RemoveConsumer(renderer)
+    props.RemoveAllItems()
+
+
+def world_lights(renderer) -> list:
+    """Copies of ``renderer``'s lights fixed in world space.
+
+    Headlights and camera lights follow the main camera; in a capture they
+    must stay where the main camera puts them, not follow the face cameras.
+    """
+    camera = renderer.GetActiveCamera()
+    to_world = camera.GetCameraLightTransformMatrix()
+    out = []
+    lights = renderer.GetLights()
+    for i in range(lights.GetNumberOfItems()):
+        light = lights.GetItemAsObject(i)
+        if not light.GetSwitch():
+            continue
+        copy = vtk.vtkLight()
+        copy.DeepCopy(light)
+        if light.LightTypeIsHeadlight():
+            copy.SetPosition(camera.GetPosition())
+            copy.SetFocalPoint(camera.GetFocalPoint())
+        elif light.LightTypeIsCameraLight():
+            copy.SetPosition(to_world.MultiplyPoint((*light.GetPosition(), 1.0))[:3])
+            copy.SetFocalPoint(to_world.MultiplyPoint((*light.GetFocalPoint(), 1.0))[:3])
+        copy.SetLightTypeToSceneLight()
+        copy.SetTransformMatrix(None)
+        out.append(copy)
+    return out
+
+
+class CubeCapture:
+    """Six face renderers and the 2x3 atlas they fill.
+
+    Parameters
+    ----------
+    render_window : vtkOpenGLRenderWindow
+        The plotter's window.
+    """
+
+    def __init__(self, render_window) -> None:
+        self._window = render_window
+        self.renderers = []
+        for _ in cube.FACE_NAMES:
+            ren = vtk.vtkRenderer()
+            ren.SetRenderWindow(render_window)
+            ren.SetBackgroundAlpha(1.0)
+            ren.AutomaticLightCreationOff()
+            ren.SetUseDepthPeeling(False)
+            self.renderers.append(ren)
+        self.atlas = RenderTarget(render_window)  # with depth: faces render into it
+        self.face_size = 0
+        self.scale = 1.0
+        self._props: list = []
+        self.faces_rendered = 0
+
+    def _sync(self, props, lights, background) -> None:
+        if [id(p) for p in props] != [id(p) for p in self._props]:
+            for ren in self.renderers:
+                detach_props(ren)
+                for prop in props:
+                    ren.AddViewProp(prop)
+            self._props = list(props)
+        for ren in self.renderers:
+            ren.RemoveAllLights()
+            for light in lights:
+                ren.AddLight(light)
+            ren.SetBackground(*background)
+
+    def capture(
+        self,
+        *,
+        props,
+        lights,
+        background,
+        centroid,
+        frames,
+        face_size: int,
+        scale: float,
+        clip,
+        faces=None,
+        before_face=None,
+    ) -> None:
+        """Render faces into the atlas.
+
+        Parameters
+        ----------
+        props : list of vtkProp3D
+            What the faces show (the reflector already left out).
+        lights : list of vtkLight
+            World-space lights (:func:`world_lights`).
+        background : (3,) float
+        centroid : (3,) float
+        frames : tuple of FaceFrame
+            World-space face orientations (:func:`pvenvmap.geometry.cube.face_frames`).
+        face_size : int
+            Face edge in pixels (any size: not limited by the window).
+        scale : float
+            ``tan(fov / 2)`` of each face (:func:`pvenvmap.geometry.cube.fov_scale`).
+        clip : (2,) float
+            Near and far planes.
+        faces : iterable of int, optional
+            Which faces to render (default all six).
+        before_face : callable, optional
+            Called with each face's eye-to-world rotation (columns right, up,
+            back) before it renders, so that other reflectors in view can
+            orient their own lookups to the face camera.
+        """
+        self._sync(props, lights, background)
+        width, height = cube.ATLAS_COLUMNS * face_size, cube.ATLAS_ROWS * face_size
+        self.atlas.ensure_size(width, height)
+        self.face_size, self.scale = face_size, scale
+        angle = cube.view_angle_degrees(scale)
+        centroid = np.asarray(centroid, dtype=float)
+        indices = list(range(len(frames)) if faces is None else faces)
+        with saved_framebuffers(self._window), virtual_window(self._window, width, height):
+            self.atlas.bind_for_drawing()
+            for i in indices:
+                frame = frames[i]
+                column, row = i % cube.ATLAS_COLUMNS, i // cube.ATLAS_COLUMNS
+                ren = self.place_face_camera(
+                    i, frame, centroid, angle, clip, origin=(column * face_size, row * face_size)
+                )
+                if before_face is not None:
+                    before_face(np.column_stack([frame.right, frame.up, -frame.forward]))
+                ren.Render()
+                self.faces_rendered += 1
+
+    def place_face_camera(self, index: int, frame, centroid, angle: float, clip, *, origin=(0, 0)):
+        """Aim face renderer ``index`` along ``frame``; return the renderer.
+
+        Its viewport is the ``face_size`` square at pixel ``origin`` of the
+        framebuffer being drawn (inside :func:`pvenvmap.render.framebuffers.virtual_window`).
+        """
+        width, height = self._window.GetSize()
+        x, y = origin
+        ren = self.renderers[index]
+        ren.SetViewport(
+            x / width, y / height, (x + self.face_size) / width, (y + self.face_size) / height
+        )
+        camera = ren.GetActiveCamera()
+        camera.SetPosition(*centroid)
+        camera.SetFocalPoint(*(np.asarray(centroid) + frame.forward))
+        camera.SetViewUp(*frame.up)
+        camera.SetViewAngle(angle)
+        camera.SetClippingRange(*clip)
+        return ren
+
+    def release(self) -> None:
+        """Drop props and free GL resources."""
+        for ren in self.renderers:
+            detach_props(ren)
+            ren.RemoveAllLights()
+        self._props = []
+        self.atlas.release()

@@ -1,0 +1,250 @@
+"""OpenGL plumbing over VTK's framebuffer and texture objects.
+
+Everything here runs inside the plotter's own GL context: capture renderers
+are given the plotter's render window with ``SetRenderWindow`` (not added to
+it), render into :class:`RenderTarget` framebuffers, and the colour
+attachments are handed to actors as textures.  Nothing is read back to the
+CPU unless :meth:`RenderTarget.read_rgb` is called.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import ctypes
+import functools
+
+import numpy as np
+
+from . import vtk_classes as vtk
+
+GL_DRAW_FRAMEBUFFER = 0x8CA9
+GL_SCISSOR_TEST = 0x0C11
+GL_DEPTH_TEST = 0x0B71
+GL_BLEND = 0x0BE2
+GL_COLOR_BUFFER_BIT = 0x4000
+
+
+@functools.cache
+def _gl_get_error():
+    for name in ("libOpenGL.so.0", "libGL.so.1"):
+        try:
+            function = ctypes.CDLL(name).glGetError
+        except (OSError, AttributeError):
+            continue
+        function.restype = ctypes.c_uint
+        return function
+    raise RuntimeError("no OpenGL library to ask glGetError from (libOpenGL.so.0 or libGL.so.1)")
+
+
+def gl_errors(render_window) -> list[int]:
+    """Drain and return the OpenGL error codes pending in ``render_window``'s context.
+
+    For tests and the soak benchmark: VTK's release builds do not check.
+    """
+    render_window.MakeCurrent()
+    codes = []
+    for _ in range(16):  # glGetError reports one error flag per call
+        code = _gl_get_error()()
+        if code == 0:
+            break
+        codes.append(int(code))
+    return codes
+
+
+class RenderTarget:
+    """A framebuffer with one RGBA8 colour texture and a depth buffer.
+
+    Parameters
+    ----------
+    render_window : vtkOpenGLRenderWindow
+        Window whose context owns the framebuffer.
+    depth : bool, default: True
+        Whether to attach a depth buffer.
+    """
+
+    def __init__(self, render_window, *, depth: bool = True) -> None:
+        self._window = render_window
+        self._depth = depth
+        self.fbo = vtk.vtkOpenGLFramebufferObject()
+        self.fbo.SetContext(render_window)
+        self.size = (0, 0)
+        self.texture = vtk.vtkOpenGLTexture()
+        self.texture.InterpolateOn()
+        self.texture.RepeatOff()
+        self.texture.EdgeClampOn()
+        self.texture.MipmapOff()
+
+    def ensure_size(self, width: int, height: int) -> bool:
+        """(Re)allocate storage for ``width`` x ``height``; True if it changed."""
+        if (width, height) == self.size:
+            return False
+        state = self._window.GetState()
+        state.PushFramebufferBindings()
+        try:
+            if self.size == (0, 0):
+                self.fbo.PopulateFramebuffer(
+                    width, height, True, 1, vtk.VTK_UNSIGNED_CHAR, self._depth, 24, 0, False
+                )
+            else:
+                self.fbo.Resize(width, height)
+        finally:
+            state.PopFramebufferBindings()
+        self.size = (width, height)
+        tobj = self.fbo.GetColorAttachmentAsTextureObject(0)
+        tobj.SetMinificationFilter(vtk.vtkTextureObject.Linear)
+        tobj.SetMagnificationFilter(vtk.vtkTextureObject.Linear)
+        tobj.SetWrapS(vtk.vtkTextureObject.ClampToEdge)
+        tobj.SetWrapT(vtk.vtkTextureObject.ClampToEdge)
+        self.texture.SetTextureObject(tobj)
+        self.texture.Modified()
+        return True
+
+    def clear(self, rgb) -> None:
+        """Fill the colour attachment with ``rgb`` (floats in [0, 1])."""
+        with saved_framebuffers(self._window) as state:
+            state.Push()
+            try:
+                state.vtkglDisable(GL_SCISSOR_TEST)
+                self.bind_for_drawing()
+                state.vtkglViewport(0, 0, *self.size)
+                state.vtkglClearColor(*(float(c) for c in rgb), 1.0)
+                state.vtkglClear(GL_COLOR_BUFFER_BIT)
+            finally:
+                state.Pop()
+
+    def bind_for_drawing(self) -> None:
+        """Make this the draw framebuffer (callers push/pop the bindings)."""
+        self.fbo.Bind(GL_DRAW_FRAMEBUFFER)
+        self.fbo.ActivateDrawBuffer(0)
+
+    def read_rgb(self) -> np.ndarray:
+        """Copy the colour attachment to the CPU (for tests and benchmarks).
+
+        Returns
+        -------
+        (height, width, 3) uint8
+            Row 0 is the top of the image.
+        """
+        width, height = self.size
+        if width == 0:
+            raise RuntimeError("nothing has been rendered into this target yet")
+        self._window.MakeCurrent()
+        pbo = self.fbo.GetColorAttachmentAsTextureObject(0).Download()
+        rgba = np.empty((height, width, 4), dtype=np.uint8)
+        pbo.Download2D(vtk.VTK_UNSIGNED_CHAR, rgba, [width, height], 4, [0, 0])
+        return rgba[::-1, :, :3].copy()
+
+    def release(self) -> None:
+        """Free the GL resources (the context must still exist)."""
+        if self.size != (0, 0):
+            self.texture.ReleaseGraphicsResources(self._window)
+            self.fbo.ReleaseGraphicsResources(self._window)
+        self.size = (0, 0)
+
+
+@contextlib.contextmanager
+def virtual_window(render_window, width: int, height: int):
+    """Let renderers sharing ``render_window`` draw into a framebuffer of any size.
+
+    VTK clamps a renderer's viewport to the window (to its current tile), so
+    a renderer cannot address pixels past the window's own size.  The
+    window's tile scale is raised until ``width`` x ``height`` fits (and its
+    tile viewport reset to the whole window, as during a tiled screenshot it
+    is not); both are restored on exit.
+
+    Yields
+    ------
+    tuple of int
+        The virtual window size that renderer viewports are fractions of.
+    """
+    actual = render_window.GetActualSize()
+    scale = render_window.GetTileScale()
+    viewport = render_window.GetTileViewport()
+    render_window.SetTileScale(
+        max(1, -(-int(width) // max(actual[0], 1))), max(1, -(-int(height) // max(actual[1], 1)))
+    )
+    render_window.SetTileViewport(0.0, 0.0, 1.0, 1.0)
+    try:
+        yield tuple(render_window.GetSize())
+    finally:
+        render_window.SetTileScale(*scale)
+        render_window.SetTileViewport(*viewport)
+
+
+@contextlib.contextmanager
+def saved_framebuffers(render_window):
+    """Save and restore the draw and read framebuffer bindings."""
+    state = render_window.GetState()
+    state.PushFramebufferBindings()
+    try:
+        yield state
+    finally:
+        state.PopFramebufferBindings()
+
+
+_COPY_VERTEX_SHADER = """//VTK::System::Dec
+in vec4 vertexMC;
+in vec2 tcoordMC;
+out vec2 sourceCoord;
+void main() { sourceCoord = tcoordMC; gl_Position = vertexMC; }
+"""
+
+_COPY_FRAGMENT_SHADER = """//VTK::System::Dec
+//VTK::Output::Dec
+in vec2 sourceCoord;
+uniform sampler2D source;
+void main() { gl_FragData[0] = texture(source, sourceCoord); }
+"""
+
+_QUAD = [-1.0, -1.0, 0.0, 1.0, -1.0, 0.0, 1.0, 1.0, 0.0, -1.0, 1.0, 0.0]
+_QUAD_TCOORDS = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0]
+
+
+class QuadCopier:
+    """Copy a target's whole colour texture into a rectangle of another, as a draw.
+
+    ``glBlitFramebuffer`` would do the same, but Mesa's llvmpipe turns a
+    same-format blit into a CPU copy that first waits for every queued draw;
+    drawn, the copy joins the queue and the CPU moves on.  Measured, paired,
+    when faces were still copied into the atlas (six 256-px faces): 3.7-5.1
+    ms a frame saved of the 6-9 ms the blits cost.  Faces now render in
+    place; this copies the atlas to the cube-map method's display texture.
+
+    Parameters
+    ----------
+    render_window : vtkOpenGLRenderWindow
+    """
+
+    def __init__(self, render_window) -> None:
+        self._window = render_window
+        self._program = None
+        self._vao = vtk.vtkOpenGLVertexArrayObject()
+
+    def copy(self, source: RenderTarget, destination: RenderTarget, destination_rect) -> None:
+        """Draw ``source`` into ``destination_rect`` (``(x0, y0, width, height)`` px)."""
+        state = self._window.GetState()
+        cache = self._window.GetShaderCache()
+        state.Push()  # enables, viewport, scissor: VTK's renderers expect theirs back
+        try:
+            if self._program is None:
+                self._program = cache.ReadyShaderProgram(
+                    _COPY_VERTEX_SHADER, _COPY_FRAGMENT_SHADER, ""
+                )
+            else:
+                cache.ReadyShaderProgram(self._program)
+            for cap in (GL_SCISSOR_TEST, GL_DEPTH_TEST, GL_BLEND):
+                state.vtkglDisable(cap)
+            destination.bind_for_drawing()
+            state.vtkglViewport(*(int(v) for v in destination_rect))
+            texture = source.fbo.GetColorAttachmentAsTextureObject(0)
+            texture.Activate()
+            self._program.SetUniformi("source", texture.GetTextureUnit())
+            vtk.vtkOpenGLRenderUtilities.RenderQuad(_QUAD, _QUAD_TCOORDS, self._program, self._vao)
+            texture.Deactivate()
+        finally:
+            state.Pop()
+
+    def release(self) -> None:
+        """Free the vertex array (the program belongs to the window's cache)."""
+        self._vao.ReleaseGraphicsResources()
+        self._program = None

@@ -1,0 +1,133 @@
+"""Small VTK-to-numpy helpers shared by the reference, the tests and the chart."""
+
+from __future__ import annotations
+
+import numpy as np
+import pyvista as pv
+
+
+def matrix_to_numpy(matrix) -> np.ndarray:
+    """(4, 4) float copy of a ``vtkMatrix4x4``."""
+    return np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])
+
+
+def eye_to_world(renderer) -> np.ndarray:
+    """(3, 3) rotation from the renderer's camera (eye) frame to the world."""
+    from ..geometry.cube import eye_to_world_from_view_matrix
+
+    view = matrix_to_numpy(renderer.GetActiveCamera().GetViewTransformMatrix())
+    return eye_to_world_from_view_matrix(view)
+
+
+def camera_matrices(renderer) -> tuple[np.ndarray, np.ndarray]:
+    """World-to-NDC and world-to-eye matrices of a renderer's camera.
+
+    Returns
+    -------
+    composite : (4, 4) float
+    view : (4, 4) float
+    """
+    width, height = renderer.GetSize()
+    camera = renderer.GetActiveCamera()
+    composite = camera.GetCompositeProjectionTransformMatrix(width / height, -1.0, 1.0)
+    return matrix_to_numpy(composite), matrix_to_numpy(camera.GetViewTransformMatrix())
+
+
+def touch_cameras(render_window) -> None:
+    """Mark every renderer's camera in ``render_window`` modified."""
+    renderers = render_window.GetRenderers()
+    for i in range(renderers.GetNumberOfItems()):
+        renderers.GetItemAsObject(i).GetActiveCamera().Modified()
+
+
+def mapper_input(actor):
+    """The data set ``actor``'s mapper draws, its pipeline brought up to date.
+
+    PyVista feeds a mesh with active scalars, or one it smooth-shades,
+    through a pipeline; until the pipeline runs (at the first render) the
+    mapper's input is an empty placeholder.  ``None`` when the actor has no
+    mapper or draws no single data set (a composite mapper).
+    """
+    mapper = actor.GetMapper() if hasattr(actor, "GetMapper") else None
+    if mapper is None:
+        return None
+    if mapper.GetNumberOfInputConnections(0):
+        mapper.GetInputAlgorithm().Update()
+    data = mapper.GetInputDataObject(0, 0)
+    return data if data is not None and data.IsA("vtkDataSet") else None
+
+
+def surface_cell_count(data) -> int:
+    """How many of ``data``'s cells are surfaces or solids (dimension >= 2).
+
+    Vertices and lines cannot mirror anything.
+    """
+    from vtkmodules import vtkCommonDataModel as data_model  # noqa: N813
+
+    vtkCellTypes = data_model.vtkCellTypes
+    # VTK 9.6 moved GetDimension to vtkCellTypeUtilities
+    dimension = getattr(data_model, "vtkCellTypeUtilities", vtkCellTypes).GetDimension
+
+    if data.IsA("vtkPolyData"):
+        return int(data.GetNumberOfPolys() + data.GetNumberOfStrips())
+    if data.GetNumberOfCells() == 0:
+        return 0
+    types = vtkCellTypes()
+    # VTK 9.6 renamed GetCellTypes
+    distinct = getattr(data, "GetDistinctCellTypes", None) or data.GetCellTypes
+    distinct(types)
+    count = types.GetNumberOfTypes()
+    dims = {dimension(types.GetCellType(i)) for i in range(count)}
+    if max(dims, default=0) < 2:
+        return 0
+    if min(dims) >= 2:
+        return int(data.GetNumberOfCells())
+    cell_types = np.asarray(pv.wrap(data).celltypes)
+    surface_types = [t for t in np.unique(cell_types) if dimension(int(t)) >= 2]
+    return int(np.isin(cell_types, surface_types).sum())
+
+
+POINT_IDS = "pvenvmap_point_ids"
+CELL_IDS = "pvenvmap_cell_ids"
+
+
+def world_surface(actor) -> pv.PolyData:
+    """The actor's triangulated surface in world coordinates, with point normals.
+
+    The point and cell arrays :data:`POINT_IDS` and :data:`CELL_IDS` give each
+    output point and triangle's index in the mapper's input.
+    """
+    mesh = pv.wrap(mapper_input(actor)).copy()
+    mesh.point_data[POINT_IDS] = np.arange(mesh.n_points)
+    mesh.cell_data[CELL_IDS] = np.arange(mesh.n_cells)
+    if not isinstance(mesh, pv.PolyData):
+        mesh = mesh.extract_surface()
+    mesh = mesh.triangulate()
+    if "Normals" not in mesh.point_data:
+        mesh = mesh.compute_normals(
+            cell_normals=False, split_vertices=False, auto_orient_normals=False
+        )
+    return mesh.transform(matrix_to_numpy(actor.GetMatrix()), inplace=False)
+
+
+def ray_caster(surface: pv.PolyData):
+    """``cast(origins, directions) -> (n,) bool`` against a surface, with VTK's
+    static cell locator (no trimesh import on the render path)."""
+    from vtkmodules.vtkCommonCore import reference
+    from vtkmodules.vtkCommonDataModel import vtkStaticCellLocator
+
+    locator = vtkStaticCellLocator()
+    locator.SetDataSet(surface)
+    locator.BuildLocator()
+    reach = 2.0 * float(surface.length or 1.0)
+
+    def cast(origins, directions):
+        out = np.zeros(len(origins), dtype=bool)
+        t, sub = reference(0.0), reference(0)
+        x, pcoords = [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]
+        for i, (o, d) in enumerate(zip(origins, directions, strict=True)):
+            end = o + reach * d
+            out[i] = bool(locator.IntersectWithLine(list(o), list(end), 0.0, t, x, pcoords, sub))
+        return out
+
+    return cast

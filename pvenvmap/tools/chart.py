@@ -1,0 +1,219 @@
+"""``pvenvmap chart``: error against frame time for every method.
+
+For each scene in :data:`pvenvmap.tools.scenes.CHART_SCENES`, each method and each
+face size, :func:`pvenvmap.tools.measure.measure` times update frames
+(``update="always"``, so every frame recaptures: the cost of a live
+reflection) and measures the error against the ray-traced true mirror.  The
+result is a PNG with one panel per scene and the Pareto front marked, a CSV
+and a JSON of every point, and the angular-error table of the targets.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ..methods import METHODS
+from . import measure
+from .scenes import CHART_SCENES, add_chart_scene
+
+FULL_SIZES = (32, 64, 128, 256, 512, 1024)
+QUICK_SIZES = (32, 128)
+
+
+class Progress:
+    """A one-line text progress bar on stderr."""
+
+    def __init__(self, total: int, stream=None) -> None:
+        self.total, self.done = total, 0
+        self.stream = stream or sys.stderr
+        self.start = time.perf_counter()
+
+    def step(self, label: str) -> None:
+        """Advance by one and redraw."""
+        self.done += 1
+        width = 30
+        filled = int(width * self.done / self.total)
+        elapsed = time.perf_counter() - self.start
+        self.stream.write(
+            f"\r[{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total} "
+            f"{elapsed:5.0f}s {label:<40}"
+        )
+        if self.done == self.total:
+            self.stream.write("\n")
+        self.stream.flush()
+
+
+def pareto_front(points) -> list[int]:
+    """Indices of points no other point beats in both time and error.
+
+    Parameters
+    ----------
+    points : list of (time, error)
+    """
+    front = []
+    for i, (t, e) in enumerate(points):
+        dominated = any(
+            (t2 <= t and e2 <= e) and (t2 < t or e2 < e)
+            for j, (t2, e2) in enumerate(points)
+            if j != i
+        )
+        if not dominated:
+            front.append(i)
+    return front
+
+
+def run(*, sizes=FULL_SIZES, scenes=CHART_SCENES, methods=METHODS, window=None, frames=7):
+    """Measure every point.
+
+    Returns
+    -------
+    list of Measurement
+    """
+    window = window or max(sizes)
+    total = len(sizes) * len(scenes) * len(methods)
+    progress = Progress(total)
+    out = []
+    for scene in scenes:
+        for method in methods:
+            for size in sizes:
+                out.append(
+                    measure.measure(
+                        lambda pl, opts, scene=scene: add_chart_scene(pl, scene, opts),
+                        scene=scene,
+                        method=method,
+                        resolution=size,
+                        window=window,
+                        frames=frames,
+                    )
+                )
+                progress.step(f"{scene} {method} {size}px")
+    return out
+
+
+def angular_table(*, methods=METHODS, resolution=256, window=400) -> dict:
+    """Per-band angular error of every method in the direction-encoded sky."""
+    return {
+        m: measure.angular_errors(method=m, resolution=resolution, window=window) for m in methods
+    }
+
+
+def _xy(p):
+    return p.frame_ms, p.mean_error_centroid
+
+
+def plot(points, path) -> None:
+    """Error against frame time, one panel per scene, Pareto front marked.
+
+    x: milliseconds of a frame with a live update (``update="always"``);
+    the dash-dotted line is the same scene's plain frame (no reflection,
+    timed interleaved with it).  Not the difference of the two: a perfect
+    mirror skips the surface's lighting, so where its update is cheap the
+    reflective frame costs less than the plain one.  y: mean colour error
+    against what an ideal environment map shows (the method's own error);
+    the dotted line is the best error against the true mirror, the floor no
+    environment map gets under.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    scenes = list(dict.fromkeys(p.scene for p in points))
+    methods = list(dict.fromkeys(p.method for p in points))
+    markers = dict(zip(methods, "osD^v<>", strict=False))
+    fig, axes = plt.subplots(1, len(scenes), figsize=(4.4 * len(scenes), 4.2), squeeze=False)
+    for ax, scene in zip(axes[0], scenes, strict=True):
+        mine = [p for p in points if p.scene == scene]
+        for method in methods:
+            pts = sorted((p for p in mine if p.method == method), key=lambda p: p.resolution)
+            xs, ys = zip(*(_xy(p) for p in pts), strict=True)
+            ax.plot(xs, ys, marker=markers[method], label=method)
+            for p, x, y in zip(pts, xs, ys, strict=True):
+                ax.annotate(str(p.resolution), (x, y), fontsize=6)
+        front = sorted((mine[i] for i in pareto_front([_xy(p) for p in mine])), key=_xy)
+        fx, fy = zip(*(_xy(p) for p in front), strict=True)
+        ax.plot(fx, fy, "k--", lw=1, label="Pareto front")
+        ax.scatter(fx, fy, s=90, facecolors="none", edgecolors="k")
+        floor = min(p.mean_error for p in mine)
+        ax.axhline(floor, color="gray", lw=0.8, ls=":", label="best vs true mirror")
+        plain = float(np.median([p.plain_ms for p in mine]))
+        ax.axvline(plain, color="gray", lw=0.8, ls="-.", label="plain frame")
+        ax.set_yscale("log")  # frame times span well under a decade: x stays linear
+        ax.set_title(scene)
+        ax.set_xlabel("ms per frame with a live update")
+        ax.set_ylabel("mean colour error vs ideal environment map")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0][0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def write(points, angular, output_dir) -> dict:
+    """Write chart.png, chart.csv and chart.json; return the file paths."""
+    output = Path(output_dir)
+    output.mkdir(parents=True, exist_ok=True)
+    rows = [{**p.as_dict(), "added_ms": p.added_ms} for p in points]
+    with open(output / "chart.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    front = {}
+    for scene in dict.fromkeys(p.scene for p in points):
+        mine = [p for p in points if p.scene == scene]
+        front[scene] = [
+            (mine[i].method, mine[i].resolution) for i in pareto_front([_xy(p) for p in mine])
+        ]
+
+    def clean(value):
+        if isinstance(value, float) and not math.isfinite(value):
+            return None
+        if isinstance(value, dict):
+            return {k: clean(v) for k, v in value.items()}
+        if isinstance(value, list | tuple):
+            return [clean(v) for v in value]
+        return value
+
+    with open(output / "chart.json", "w") as f:
+        json.dump(clean({"points": rows, "pareto_front": front, "angular": angular}), f, indent=1)
+    plot(points, output / "chart.png")
+    return {name: str(output / name) for name in ("chart.png", "chart.csv", "chart.json")}
+
+
+def load(path) -> tuple[list, dict]:
+    """Points and angular table from a ``chart.json`` written before."""
+    data = json.loads(Path(path).read_text())
+    fields = set(measure.Measurement.__dataclass_fields__)
+    points = [
+        measure.Measurement(
+            **{k: (float("nan") if v is None else v) for k, v in p.items() if k in fields}
+        )
+        for p in data["points"]
+    ]
+    return points, data.get("angular", {})
+
+
+def main(*, quick: bool, output_dir: str, replot: str | None = None) -> int:
+    """Run the chart (``--quick``: two sizes, two scenes, a 200-px window).
+
+    ``replot``: redraw from a saved ``chart.json`` instead of measuring.
+    """
+    if replot:
+        points, angular = load(replot)
+    elif quick:
+        points = run(sizes=QUICK_SIZES, scenes=("far", "near"), window=200, frames=2)
+        angular = angular_table(resolution=128, window=200)
+    else:
+        points = run()
+        angular = angular_table()
+    files = write(points, angular, output_dir)
+    for _name, path in files.items():
+        print(f"wrote {path}")
+    return 0

@@ -1,0 +1,200 @@
+"""The failure-regime measurements: each method in the scenes where it can break.
+
+Shared by the tests (which hold each regime to its documented bound) and
+``benchmarks/regimes.py`` (which prints docs/accuracy.md's stability table).
+Each function builds its own off-screen plotter, measures, and closes it.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pyvista as pv
+
+from ..diagnostics import ReflectionAccuracyWarning
+from ..geometry import camera_rays, cube, spheremap
+from ..render import vtk_data
+from ..truth import ray_mesh
+from ..truth import room as room_truth
+from . import measure, scenes
+
+ROOM_HALF = 10.0
+"""Half the edge of the measuring room's walls."""
+
+ROOM_WINDOW = 160
+"""Window edge (pixels) of the room measurements."""
+
+
+def add_room_mirror(plotter, **reflection) -> pv.Actor:
+    """The coloured room (:func:`pvenvmap.tools.scenes.add_room`) and a mirror sphere in it.
+
+    Parameters
+    ----------
+    plotter : pyvista.Plotter
+    **reflection
+        ``dynamic_reflection`` options over ``{"resolution": 128}``.
+
+    Returns
+    -------
+    pyvista.Actor
+        The mirror.
+    """
+    plotter.background_color = (0.0, 0.0, 0.0)
+    scenes.add_room(plotter, half_size=ROOM_HALF)
+    return plotter.add_mesh(
+        pv.Sphere(radius=1.0, theta_resolution=90, phi_resolution=90),
+        dynamic_reflection={"resolution": 128, **reflection},
+    )
+
+
+def room_match(
+    plotter, reflector, image=None, *, palette=scenes.WALL_COLORS, bounds=None, scale=1.0
+):
+    """Fraction of the mirror's pixels showing the wall geometry predicts, and the prediction.
+
+    ``image`` defaults to a fresh render; ``bounds`` to the room's walls
+    times ``scale`` (:func:`pvenvmap.truth.room.match_fraction`).
+    """
+    if image is None:
+        plotter.render()
+        image = plotter.screenshot()
+    if bounds is None:
+        bounds = scenes.room_bounds(ROOM_HALF) * scale
+    return room_truth.match_fraction(
+        image, plotter, reflector, bounds=bounds, palette=palette, face_size=128
+    )
+
+
+def near_object_error(distance_ratio: float, method: str = "spheremap") -> tuple[float, bool]:
+    """Wrong pixels against the true mirror with a panel ``distance_ratio`` radii away.
+
+    Returns
+    -------
+    float
+        Fraction of the mirror's pixels that are wrong.
+    bool
+        Whether a :class:`~pvenvmap.ReflectionAccuracyWarning` was given.
+    """
+    pl = measure.new_plotter(ROOM_WINDOW)
+    try:
+        pl.background_color = (0.0, 0.0, 0.0)
+        scenes.add_room(pl, half_size=ROOM_HALF)
+        panel = pv.Cube(
+            center=(distance_ratio + 0.25, 0, 0), x_length=0.5, y_length=1.5, z_length=1.5
+        )
+        pl.add_mesh(panel, color="white", lighting=False)
+        pl.add_mesh(
+            pv.Sphere(radius=1.0, theta_resolution=90, phi_resolution=90),
+            dynamic_reflection={"method": method, "resolution": 128},
+        )
+        pl.camera_position = [(3.0, -3.0, 0.5), (0, 0, 0), (0, 0, 1)]
+        with warnings.catch_warnings(record=True) as record:
+            warnings.simplefilter("always")
+            image = pl.screenshot() / 255.0
+        summary, _ = measure.error_against_truth(image, pl, mode="surface")
+    finally:
+        pl.close()
+    warned = any(issubclass(w.category, ReflectionAccuracyWarning) for w in record)
+    return summary["wrong_fraction"], warned
+
+
+def concave_bowl_errors(method: str = "spheremap") -> tuple[float, float]:
+    """Wrong-pixel fractions of a bowl against the true mirror and the centroid truth."""
+    pl = measure.new_plotter(ROOM_WINDOW)
+    try:
+        scenes.add_room(pl, half_size=ROOM_HALF)
+        bowl = pv.Sphere(
+            radius=1.5, start_phi=70, end_phi=180, theta_resolution=90, phi_resolution=90
+        )
+        pl.camera_position = [(0.6, -4.2, 1.6), (0, 0, 0), (0, 0, 1)]
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", ReflectionAccuracyWarning)
+            pl.add_mesh(bowl.rotate_x(80), dynamic_reflection={"resolution": 128, "method": method})
+            image = pl.screenshot() / 255.0
+        surface, _ = measure.error_against_truth(image, pl, mode="surface")
+        centroid, _ = measure.error_against_truth(image, pl, mode="centroid")
+    finally:
+        pl.close()
+    return surface["wrong_fraction"], centroid["wrong_fraction"]
+
+
+def scaled_room_fraction(scale: float, method: str = "spheremap") -> float:
+    """Matching fraction of the room measurement with the whole scene scaled."""
+    pl = pv.Plotter(off_screen=True, window_size=(ROOM_WINDOW, ROOM_WINDOW))
+    try:
+        pl.background_color = (0.0, 0.0, 0.0)
+        for actor in scenes.add_room(pl, half_size=ROOM_HALF):
+            actor.scale = (scale, scale, scale)
+        reflector = pl.add_mesh(
+            pv.Sphere(radius=1.0, theta_resolution=90, phi_resolution=90),
+            dynamic_reflection={"resolution": 128, "method": method},
+        )
+        reflector.scale = (scale, scale, scale)
+        eye, focus, up = scenes.ROOM_CAMERAS[1]
+        pl.camera_position = [tuple(scale * np.array(eye)), focus, up]
+        pl.camera.clipping_range = (0.5 * scale, 40 * scale)
+        fraction, _ = room_match(pl, reflector, scale=scale)
+    finally:
+        pl.close()
+    return fraction
+
+
+def non_uniform_fraction(method: str = "spheremap") -> float:
+    """Matching fraction of an ellipsoid made by a non-uniform actor scale."""
+    pl = pv.Plotter(off_screen=True, window_size=(ROOM_WINDOW, ROOM_WINDOW))
+    try:
+        reflector = add_room_mirror(pl, method=method)
+        reflector.scale = (1.6, 1.0, 0.6)
+        pl.camera_position = scenes.ROOM_CAMERAS[1]
+        fraction, _ = room_match(pl, reflector)
+    finally:
+        pl.close()
+    return fraction
+
+
+def seam_errors(seam_fix: bool, resolution: int = 32, *, window: int = 200):
+    """Colour errors next to cube-face borders and well inside the faces.
+
+    A mirror sphere in a direction-coloured sky (:func:`pvenvmap.tools.scenes.direction_sky`):
+    each pixel's error is its colour against the colour of its exact
+    reflected direction.
+
+    Returns
+    -------
+    (n,) float
+        Errors of pixels whose lookup lies within a face texel of a border.
+    (m,) float
+        Errors of pixels more than three texels inside a face.
+    """
+    pl = pv.Plotter(off_screen=True, window_size=(window, window))
+    try:
+        pl.add_mesh(scenes.direction_sky(), scalars="rgb", rgb=True, lighting=False)
+        reflector = pl.add_mesh(
+            pv.Sphere(radius=1.0, theta_resolution=120, phi_resolution=120),
+            dynamic_reflection={"resolution": resolution, "seam_fix": seam_fix},
+        )
+        pl.camera_position = [(1.0, 2.0, 3.5), (0, 0, 0), (0, 0, 1)]
+        image = pl.screenshot().reshape(-1, 3) / 255.0
+        composite, view = vtk_data.camera_matrices(pl.renderer)
+        origins, dirs = camera_rays.camera_rays(composite, window, window)
+        surface = vtk_data.world_surface(reflector)
+    finally:
+        pl.close()
+    hits = ray_mesh.first_hits(
+        ray_mesh.make_mesh(surface.points, surface.regular_faces),
+        origins,
+        dirs,
+        surface.point_data["Normals"],
+    )
+    r = spheremap.reflect(dirs[hits.hit], hits.normals[hits.hit])
+    error = np.abs(image[hits.hit] - (0.5 + 0.5 * r)).max(axis=1)
+    # distance (in face texels) of each looked-up direction from a face border
+    eye = r @ view[:3, :3].T
+    ab = np.abs(np.stack([cube.face_coordinates(eye, f) for f in cube.face_frames()]))
+    face = cube.face_of_direction(eye)
+    ab = ab[face, np.arange(len(eye))]
+    to_border = (1.0 - ab.max(axis=1)) * resolution / 2
+    theta = spheremap.reflection_angle_degrees(eye)
+    near_border = (to_border < 1.0) & (theta < 150)
+    return error[near_border], error[(to_border > 3) & (theta < 150)]

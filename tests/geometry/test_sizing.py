@@ -1,0 +1,106 @@
+"""Sizing: one rounding rule, one angular size, every size fitted to what shows."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from pvenvmap.geometry import sizing
+
+finite = st.floats(min_value=1e-3, max_value=1e6, allow_nan=False)
+
+
+@given(finite)
+def test_power_of_two_at_least_is_the_smallest_power_of_two_not_below(x):
+    p = sizing.power_of_two_at_least(x)
+    assert p & (p - 1) == 0 and p >= x
+    assert p == 1 or p / 2 < x
+
+
+@given(st.integers(min_value=0, max_value=40))
+def test_power_of_two_at_least_is_exact_on_powers_and_just_above(k):
+    assert sizing.power_of_two_at_least(2**k) == 2**k
+    # a float a hair above a power of two, which log2 rounds down
+    assert sizing.power_of_two_at_least(math.nextafter(2.0**k, math.inf)) == 2 ** (k + 1)
+
+
+@given(st.floats(min_value=64.0, max_value=1024.0), st.floats(min_value=1.0, max_value=1.5))
+def test_auto_face_size_holds_what_shows_within_an_octave(diameter, zoom):
+    size = sizing.auto_face_size(diameter)
+    assert size & (size - 1) == 0  # a power of two: zooming changes it at few steps
+    assert diameter / 2 <= size < diameter
+    assert sizing.auto_face_size(diameter * zoom) >= size  # zooming in never coarsens it
+
+
+def test_auto_face_size_keeps_to_its_floor_and_cap():
+    assert sizing.auto_face_size(10.0) == 32 and sizing.auto_face_size(1e5) == 512
+    # the camera inside the bounding sphere: the reflector can fill the view
+    assert sizing.auto_face_size(math.inf) == 512 and sizing.auto_face_size(math.nan) == 32
+
+
+@given(st.sampled_from([32, 64, 128, 256, 512]), st.floats(min_value=1.0, max_value=1e4))
+def test_map_size_is_twice_the_face_at_most_and_no_more_than_shows(face, diameter):
+    size = sizing.map_size(face, screen_diameter=diameter)
+    assert size & (size - 1) == 0 and size <= 2 * face
+    assert size >= min(2 * face, max(diameter, sizing.MIN_MAP))
+    assert sizing.map_size(face, screen_diameter=math.inf) == 2 * face
+
+
+@given(
+    st.floats(min_value=0.1, max_value=10.0),
+    st.floats(min_value=1.01, max_value=100.0),
+    st.floats(min_value=10.0, max_value=90.0),
+)
+def test_screen_diameter_is_the_projected_silhouette(radius, distance_in_radii, view_angle):
+    """The silhouette's half angle asin(r / d), projected through the view angle."""
+    distance = radius * distance_in_radii
+    got = sizing.screen_diameter(
+        (0, 0, distance), (0, 0, 0), radius, height=480, view_angle=view_angle
+    )
+    # the silhouette circle's edge as a projected point
+    half = math.asin(radius / distance)
+    edge = math.tan(half) / math.tan(math.radians(view_angle) / 2)
+    assert got == pytest.approx(480 * edge)
+
+
+def test_screen_diameter_from_inside_and_in_parallel_projection():
+    assert sizing.screen_diameter((0, 0, 0.5), (0, 0, 0), 1.0, height=100, view_angle=30) == (
+        math.inf
+    )
+    parallel = sizing.screen_diameter(
+        (0, 0, 50), (0, 0, 0), 1.0, height=100, view_angle=30, parallel_scale=2.0
+    )
+    assert parallel == 50.0
+
+
+def test_face_pixels_across_uses_the_same_angular_size():
+    assert sizing.face_pixels_across((0, 0, 0), (-1, 1, -1, 1, -1, 1), 64) == math.inf
+    near = sizing.face_pixels_across((0, 0, 0), (9, 11, -1, 1, -1, 1), 64)
+    far = sizing.face_pixels_across((0, 0, 0), (99, 101, -1, 1, -1, 1), 64)
+    assert near > 5 * far > 0
+    radius = math.sqrt(3.0)  # the box's bounding sphere
+    half = sizing.sphere_half_angle((0, 0, 0), (10, 0, 0), radius)
+    assert near == pytest.approx(2 * half / (math.pi / 2) * 64)
+
+
+@given(st.floats(min_value=0.0, max_value=1e5), st.sampled_from([32, 64, 256, 1024, 4096]))
+def test_proxy_divisions_follow_the_face_and_round_like_every_size(across, face):
+    divisions = sizing.proxy_divisions(across, face)
+    assert divisions & (divisions - 1) == 0
+    assert 8 <= divisions <= sizing.MAX_PROXY_DIVISIONS
+    cells = max(min(across, face) / 2.0, 8.0)
+    assert divisions == min(sizing.power_of_two_at_least(cells), sizing.MAX_PROXY_DIVISIONS)
+
+
+def test_clipping_range_holds_every_box_seen_from_the_corner_of_a_face():
+    boxes = [(2, 3, -1, 1, -1, 1), (-40, -39, 5, 6, 0, 1)]
+    near, far = sizing.clipping_range((0, 0, 0), boxes, scale=1.1)
+    corners = np.array([[3, 1, 1], [-40, 6, 1]], float)
+    assert far >= np.linalg.norm(corners, axis=1).max()
+    nearest = 2.0  # the first box's face
+    assert near <= nearest / math.sqrt(1 + 2 * 1.1**2)
+    assert sizing.clipping_range((0, 0, 0), []) == (1e-3, 1.0)
