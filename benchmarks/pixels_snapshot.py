@@ -1,8 +1,14 @@
 """Render a fixed set of scenes with every method and save the images.
 
-Run before and after a change that must not change pixels; compare with
-``--compare OLD.npz``.  The images are off-screen screenshots on this
-machine's renderer, so a comparison holds only on the same renderer.
+Run before and after a change that must not change pixels::
+
+    python benchmarks/pixels_snapshot.py --save before.npz   # on the old code
+    python benchmarks/pixels_snapshot.py --compare before.npz
+
+The images are off-screen screenshots on this machine's renderer (Mesa
+llvmpipe), so a comparison holds only on the same renderer.
+tests/methods/test_unchanged_pixels.py compares against the snapshot taken
+before the methods became registered classes.
 """
 
 from __future__ import annotations

@@ -71,7 +71,7 @@ def self_visibility(
     if len(vertices) == 0:
         return 0.0
     # Evenly spaced vertices and a fixed hash for the tilts: deterministic, and
-    # numpy.random (16 ms to import) stays off the first frame.
+    # numpy.random's import stays off the first frame (docs/performance.md).
     pick = np.unique(np.linspace(0, len(vertices) - 1, min(samples, len(vertices))).astype(int))
     n, pick = _unit_rows(normals[pick], pick)  # degenerate triangles leave zero normals
     if len(pick) == 0:

@@ -4,10 +4,8 @@ Six ``vtkRenderer`` objects share the plotter's render window (and so its GL
 context and the actors' GPU buffers) without being added to it.  Each renders
 straight into its slot of the atlas framebuffer, its viewport set to the slot
 (:func:`pvenvmap.render.framebuffers.virtual_window` lets a viewport reach past the window's
-own size), so the faces are packed with no copy at all.  Rendering each face
-into its own framebuffer and copying it into the atlas cost 6-9 ms a frame at
-256 px with blits (llvmpipe must finish a face before it can copy it) and
-still 2-4 ms with drawn copies, against six face renders of about 50 ms.
+own size), so the faces are packed with no copy at all: a copy per face would
+wait for the face to finish (docs/performance.md, "Measured choices").
 """
 
 from __future__ import annotations

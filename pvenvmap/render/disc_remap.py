@@ -13,8 +13,8 @@ from .framebuffers import RenderTarget, saved_framebuffers, virtual_window
 
 # The disc needs nothing of VTK's polydata shader (lighting, clipping planes,
 # picking, coincident-topology offsets): a program that only samples the
-# atlas draws the same pixels (tested) and, on llvmpipe, takes the pass in a
-# live frame from 4.95 to 4.45 ms at a 256-px map (benchmarks/disc_pass.py).
+# atlas draws the same pixels (tested) in less time (docs/performance.md,
+# "Measured choices"; benchmarks/disc_pass.py).
 # The disc's points are already in clip coordinates (the orthographic camera
 # maps [-1, 1] to the target), so no matrix is applied.  ``tcoord`` and
 # ``actortexture`` are the names VTK's mapper gives the texture coordinates
@@ -98,8 +98,8 @@ class DiscRemap:
         self.actor.SetTexture(atlas.texture)
         # The atlas is RGBA, so VTK would count the disc as translucent and
         # draw it through order-independent translucency: extra framebuffers
-        # and a compositing pass, for the same pixels (measured equal).  In a
-        # live frame at a 256-px map on llvmpipe: 7.3 ms instead of 5.0.
+        # and a compositing pass, for the same pixels (docs/performance.md,
+        # "Measured choices").
         self.actor.ForceOpaqueOn()
         shader = self.actor.GetShaderProperty()
         shader.SetVertexShaderCode(_DISC_VERTEX_SHADER)

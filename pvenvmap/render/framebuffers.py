@@ -205,10 +205,9 @@ class QuadCopier:
 
     ``glBlitFramebuffer`` would do the same, but Mesa's llvmpipe turns a
     same-format blit into a CPU copy that first waits for every queued draw;
-    drawn, the copy joins the queue and the CPU moves on.  Measured, paired,
-    when faces were still copied into the atlas (six 256-px faces): 3.7-5.1
-    ms a frame saved of the 6-9 ms the blits cost.  Faces now render in
-    place; this copies the atlas to the cube-map method's display texture.
+    drawn, the copy joins the queue and the CPU moves on (docs/performance.md,
+    "Measured choices").  Faces render in place; this copies the atlas to the
+    cube-map method's display texture.
 
     Parameters
     ----------

@@ -121,8 +121,9 @@ def frame_ratios(
         pl.screenshot()
         plotters[name] = pl
     # Each turn renders one plotter twice.  The first frame follows another
-    # heavy plotter's, which on llvmpipe makes a live update ~10 ms dearer
-    # (a tiny plotter in between does not: likely evicted CPU caches); the
+    # heavy plotter's, which on llvmpipe makes a live update dearer
+    # (docs/performance.md; a tiny plotter in between does not: likely
+    # evicted CPU caches); the
     # second follows its own, as in an app that redraws one window.  The
     # ratios use the second ("warm"); the first ("cold") are reported too.
     warm = {name: [] for name in [*variants, "six_faces"]}
