@@ -27,7 +27,7 @@ from pvenvmap.tools.regimes import (
 )
 
 warnings.simplefilter("ignore", ReflectionAccuracyWarning)
-METHODS = pvenvmap.METHODS
+METHODS = pvenvmap.methods.ENVIRONMENT_METHODS
 
 
 def main():

@@ -25,7 +25,7 @@ def main():
     print()
     print("| method | " + " | ".join(names) + " |")
     print("| --- |" + " --- |" * len(names))
-    for method in pvenvmap.METHODS:
+    for method in pvenvmap.methods.ENVIRONMENT_METHODS:
         cells = []
         for camera in scenes.ROOM_CAMERAS:
             pl = pv.Plotter(off_screen=True, window_size=(regimes.ROOM_WINDOW,) * 2)

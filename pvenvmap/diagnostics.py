@@ -78,10 +78,22 @@ class SceneChecks:
         self.renderer = renderer
         self.actor = actor
         self.warned: set[str] = set()
+        self.solved: frozenset[str] = frozenset()
         self._shape = ShapeCheck()
 
-    def check_scene(self, props: Sequence[vtkProp3D], centroid: np.ndarray, radius: float) -> None:
-        """Warn where the scene around the reflector defeats an environment map."""
+    def check_scene(
+        self,
+        props: Sequence[vtkProp3D],
+        centroid: np.ndarray,
+        radius: float,
+        *,
+        solved: frozenset[str] = frozenset(),
+    ) -> None:
+        """Warn where the scene around the reflector defeats an environment map.
+
+        ``solved`` names the causes the reflection's method gets right.
+        """
+        self.solved = solved
         near = shape.NEAR_RATIO * radius
         ratio = np.inf
         for prop in props:
@@ -131,8 +143,9 @@ class SceneChecks:
             )
 
     def warn_once(self, cause: str, message: str) -> None:
-        """Warn with :class:`ReflectionAccuracyWarning` unless ``cause`` has been."""
-        if cause not in self.warned:
+        """Warn with :class:`ReflectionAccuracyWarning` unless ``cause`` has been, or the
+        method solves it."""
+        if cause not in self.warned and cause not in self.solved:
             self.warned.add(cause)
             warnings.warn(message, ReflectionAccuracyWarning, stacklevel=user_stacklevel())
 

@@ -195,7 +195,7 @@ class DynamicReflection:
             )
             for light in lights
         )
-        view = np.round(eye_to_world, 9).tobytes() if self.view_dependent else b""
+        view = self.method.view_key(self.renderer, eye_to_world)
         return (
             scene,
             light_key,
@@ -246,7 +246,9 @@ class DynamicReflection:
         if not self._pending_views and self._wants_capture(key):
             if key != self._checked_key:  # "always" recaptures; the checks need not repeat
                 self._checked_key = key
-                self.checks.check_scene(props, self.centroid(), self._radius())
+                self.checks.check_scene(
+                    props, self.centroid(), self._radius(), solved=self.method.exact_for
+                )
             self.checks.check_shape_if_changed(data)
             self._pending_views = list(range(self.method.views))
             self._pending_frame = eye_to_world if self.view_dependent else np.eye(3)

@@ -15,7 +15,7 @@ import pyvista as pv
 import vtk
 
 import pvenvmap
-from pvenvmap.methods import METHODS
+from pvenvmap.methods import ENVIRONMENT_METHODS as METHODS
 
 SIZE = 160
 BACKGROUND = (0.1, 0.55, 0.25)

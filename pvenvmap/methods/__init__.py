@@ -5,6 +5,7 @@
 ``spheremap_vertex`` the seed's per-vertex texgen
 ``cubemap``        the six faces looked up per fragment; view-independent
 ``pbr_static``     the baseline: VTK's PBR environment, captured once
+``planar``         an exact mirror for a flat reflector: the mirrored view
 ================== ==========================================================
 
 A new method is a :class:`Method` subclass in its own module, registered
@@ -16,7 +17,7 @@ Examples
 >>> methods.get("cubemap").view_dependent
 False
 >>> methods.METHODS
-('spheremap', 'spheremap_vertex', 'cubemap', 'pbr_static')
+('spheremap', 'spheremap_vertex', 'cubemap', 'pbr_static', 'planar')
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ from . import spheremap
 from . import spheremap_vertex
 from . import cubemap
 from . import pbr_static
+from . import planar
 
 # isort: on
 from .base import CaptureJob, Method
@@ -35,7 +37,11 @@ from .registry import get, names, register, unregister
 METHODS = names()
 """The methods pvenvmap ships; the first is the default."""
 
+ENVIRONMENT_METHODS = tuple(name for name in METHODS if not get(name).flat_only)
+"""The methods that draw any reflector (environment maps captured at its centre)."""
+
 __all__ = [
+    "ENVIRONMENT_METHODS",
     "METHODS",
     "CaptureJob",
     "Method",
@@ -43,6 +49,7 @@ __all__ = [
     "get",
     "names",
     "pbr_static",
+    "planar",
     "register",
     "spheremap",
     "spheremap_vertex",

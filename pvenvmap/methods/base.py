@@ -95,6 +95,13 @@ class Method:
     views: ClassVar[int] = 6
     """How many parts a capture has (the unit of time slicing)."""
 
+    flat_only: ClassVar[bool] = False
+    """Whether the method draws flat reflectors only (:meth:`check` refuses others)."""
+
+    exact_for: ClassVar[frozenset[str]] = frozenset()
+    """Accuracy-warning causes this method gets right (``"near"``, ``"concave"``):
+    no warning is given for them."""
+
     def __init__(self, renderer: vtkRenderer, actor: vtkActor, options: ReflectionOptions) -> None:
         self.renderer = renderer
         self.actor = actor
@@ -118,6 +125,14 @@ class Method:
 
     def update_shading(self, data: vtkDataSet) -> None:
         """Per frame: adapt the shading to the actor's current state."""
+
+    def view_key(self, renderer: vtkRenderer, eye_to_world: np.ndarray) -> bytes:
+        """What of the main view the map depends on, as bytes for the change key.
+
+        The default: the camera's orientation for a view-dependent method,
+        nothing otherwise (an environment map is a function of direction).
+        """
+        return np.round(eye_to_world, 9).tobytes() if self.view_dependent else b""
 
     def prepare(self, background: Sequence[float]) -> None:
         """Give the map storage before anything can draw it."""

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..methods import METHODS
+from ..methods import ENVIRONMENT_METHODS as METHODS
 from . import measure
 from .scenes import CHART_SCENES, add_chart_scene
 

@@ -33,7 +33,7 @@ def render_demo(
     gif : str, optional
         Also write an orbit of ``frames`` frames as a GIF.
     method : str
-        A :data:`pvenvmap.METHODS` entry.
+        A :data:`pvenvmap.methods.ENVIRONMENT_METHODS` entry (the demo mirror is a sphere).
     window_size : (2,) int
     frames : int
     show : bool
@@ -101,7 +101,7 @@ def writable_file(path: str) -> str:
 def main(argv=None) -> int:
     """Entry point of the ``pvenvmap`` command."""
     from pvenvmap import __version__
-    from pvenvmap.methods import METHODS
+    from pvenvmap.methods import ENVIRONMENT_METHODS as METHODS
 
     parser = argparse.ArgumentParser(prog="pvenvmap", description=__doc__)
     parser.add_argument("--version", action="version", version=f"pvenvmap {__version__}")

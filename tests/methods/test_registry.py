@@ -76,7 +76,14 @@ def test_a_registered_method_is_drawn_through_add_mesh(background_method, make_p
 
 
 def test_methods_are_named_and_unknown_names_are_refused():
-    assert pvenvmap.METHODS == ("spheremap", "spheremap_vertex", "cubemap", "pbr_static")
+    assert pvenvmap.METHODS == (
+        "spheremap",
+        "spheremap_vertex",
+        "cubemap",
+        "pbr_static",
+        "planar",
+    )
+    assert "planar" not in methods.ENVIRONMENT_METHODS
     for name in pvenvmap.METHODS:
         cls = methods.get(name)
         assert cls.name == name
@@ -103,10 +110,11 @@ def test_the_shared_reflection_asks_its_method_not_which_it_is(make_plotter):
     pl = make_plotter()
     actors = {
         name: pl.add_mesh(pv.Sphere(center=(3 * i, 0, 0)), dynamic_reflection={"method": name})
-        for i, name in enumerate(pvenvmap.METHODS)
+        for i, name in enumerate(methods.ENVIRONMENT_METHODS)
     }
     for name, actor in actors.items():
         reflection = pl.reflections[actor]
         assert reflection.method.name == name
         assert reflection.view_dependent is methods.get(name).view_dependent
-    assert [methods.get(n).view_dependent for n in pvenvmap.METHODS] == [True, True, False, False]
+    views = [methods.get(n).view_dependent for n in pvenvmap.METHODS]
+    assert views == [True, True, False, False, True]

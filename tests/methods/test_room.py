@@ -20,7 +20,7 @@ from pvenvmap.truth import room as room_truth
 SIZE = 160
 ROOM_HALF = 10.0
 ROOM_CAMERAS = scenes.ROOM_CAMERAS
-METHODS = list(pvenvmap.METHODS)
+METHODS = list(pvenvmap.methods.ENVIRONMENT_METHODS)
 LIVE_METHODS = [m for m in METHODS if m != "pbr_static"]
 
 

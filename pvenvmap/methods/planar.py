@@ -1,0 +1,337 @@
+"""``method="planar"``: an exact mirror for a flat reflector.
+
+The scene is rendered once from the camera reflected through the mirror's
+plane (the reflection as the camera's model transform), into a texture the
+size of the mirror's footprint on screen, with the near plane moved onto the
+mirror so that nothing behind it leaks in (:mod:`pvenvmap.geometry.mirror`).
+Each mirror fragment looks its texel up with projective coordinates of its
+own position, so the reflection is exact wherever the mirror shows.  Seen
+from behind (from the side its normals turn away from), the mirror shows its
+plain lit surface.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import ctypes
+import dataclasses
+import functools
+import math
+from typing import TYPE_CHECKING, ClassVar
+
+import numpy as np
+from vtkmodules.vtkCommonMath import vtkMatrix4x4
+
+from ..geometry import mirror
+from ..render import surface_shader
+from ..render import vtk_classes as vtk
+from ..render.cube_capture import detach_props
+from ..render.framebuffers import RenderTarget, saved_framebuffers, virtual_window
+from ..render.surface_shader import ShaderVariant
+from ..render.vtk_data import mapper_input, matrix_to_numpy, world_surface
+from .base import CaptureJob
+from .registry import register
+from .shaded import ShadedMethod
+
+if TYPE_CHECKING:
+    from collections.abc import Sequence
+
+    from vtkmodules.vtkCommonDataModel import vtkDataSet
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer, vtkTexture
+
+    from ..options import ReflectionOptions
+
+MAX_EDGE = 4096
+"""Largest mirror texture edge (pixels)."""
+
+_GL_CW, _GL_CCW = 0x0900, 0x0901
+
+
+@functools.cache
+def _gl_front_face():
+    for name in ("libOpenGL.so.0", "libGL.so.1"):
+        try:
+            function = ctypes.CDLL(name).glFrontFace
+        except (OSError, AttributeError):
+            continue
+        function.argtypes = [ctypes.c_uint]
+        return function
+    return None
+
+
+@contextlib.contextmanager
+def _mirrored_winding():
+    # The reflection reverses every triangle's winding; VTK's two-sided
+    # lighting reads gl_FrontFacing, so front faces must be clockwise while
+    # the mirrored view draws (VTK itself never sets glFrontFace).
+    front_face = _gl_front_face()
+    if front_face is not None:
+        front_face(_GL_CW)
+    try:
+        yield
+    finally:
+        if front_face is not None:
+            front_face(_GL_CCW)
+
+
+_VERTEX_DEC = "//VTK::Light::Dec\nout vec4 pvenvmapMirrorVSOutput;\n"
+_VERTEX_IMPL = "//VTK::Light::Impl\n  pvenvmapMirrorVSOutput = pvenvmapMCToMirror * vertexMC;\n"
+_GEOMETRY_DEC = (
+    "//VTK::Light::Dec\nin vec4 pvenvmapMirrorVSOutput[];\nout vec4 pvenvmapMirrorGSOutput;\n"
+)
+_GEOMETRY_IMPL = "//VTK::Light::Impl\n    pvenvmapMirrorGSOutput = pvenvmapMirrorVSOutput[i];\n"
+_FRAGMENT_DEC = "//VTK::Light::Dec\nin vec4 pvenvmapMirrorVSOutput;\n"
+_FRAGMENT_LOOKUP = """
+  vec2 pvenvmapST = pvenvmapMirrorVSOutput.xy / pvenvmapMirrorVSOutput.w * 0.5 + 0.5;
+"""
+
+
+def mirror_plane(actor: vtkActor) -> tuple[np.ndarray, np.ndarray, float]:
+    """World-space plane of a reflector: ``(center, normal, deviation)``.
+
+    The normal agrees with the mesh's normals (the mirror's reflective
+    side); ``deviation`` is the flatness (:func:`pvenvmap.geometry.mirror.fit_plane`).
+    """
+    surface = world_surface(actor)
+    center, normal, deviation = mirror.fit_plane(surface.points)
+    return center, mirror.orient_normal(normal, surface.point_data["Normals"]), deviation
+
+
+@register
+class PlanarMethod(ShadedMethod):
+    """``method="planar"``: the scene rendered from the mirrored camera; flat meshes only."""
+
+    name: ClassVar[str] = "planar"
+    view_dependent: ClassVar[bool] = True
+    views: ClassVar[int] = 1
+    flat_only: ClassVar[bool] = True
+    exact_for: ClassVar[frozenset[str]] = frozenset({"near"})
+
+    def __init__(self, renderer: vtkRenderer, actor: vtkActor, options: ReflectionOptions) -> None:
+        super().__init__(renderer, actor, options)
+        self.target = RenderTarget(self.window)
+        self.view_renderer = vtk.vtkRenderer()
+        self.view_renderer.SetRenderWindow(self.window)
+        self.view_renderer.SetBackgroundAlpha(1.0)
+        self.view_renderer.AutomaticLightCreationOff()
+        self.view_renderer.SetUseDepthPeeling(False)
+        self._props: list = []
+        self._world_to_texture = np.eye(4)
+        self._front = True
+        self._plane_key = None
+        self._plane: tuple[np.ndarray, np.ndarray, np.ndarray] = (
+            np.zeros(3),
+            np.array([0.0, 0.0, 1.0]),
+            np.zeros((0, 3)),
+        )
+        self.views_done = 0
+
+    # -- what it can draw ------------------------------------------------------------
+    @classmethod
+    def check(cls, actor: vtkActor, data: vtkDataSet, options: ReflectionOptions) -> None:
+        super().check(actor, data, options)
+        try:
+            _, _, deviation = mirror_plane(actor)
+        except ValueError as error:
+            raise ValueError(f"method 'planar' needs a flat reflector: {error}") from None
+        if deviation > mirror.FLAT_TOLERANCE:
+            raise ValueError(
+                "method 'planar' needs a flat reflector; this one leaves its best plane by "
+                f"{deviation:.2%} of its size (use method='auto' to choose for it)"
+            )
+
+    @classmethod
+    def variant_for(
+        cls, actor: vtkActor, data: vtkDataSet, options: ReflectionOptions
+    ) -> ShaderVariant:
+        # Always lit: seen from behind, the mirror shows its own surface.
+        return dataclasses.replace(super().variant_for(actor, data, options), lit=True)
+
+    @classmethod
+    def lookup(cls, variant: ShaderVariant) -> list[tuple[str, str, str]]:
+        shade = surface_shader.shade("texture(pvenvmapTexture, pvenvmapST).rgb", variant)
+        return [
+            ("vertex", "//VTK::Light::Dec", _VERTEX_DEC),
+            ("vertex", "//VTK::Light::Impl", _VERTEX_IMPL),
+            ("geometry", "//VTK::Light::Dec", _GEOMETRY_DEC),
+            ("geometry", "//VTK::Light::Impl", _GEOMETRY_IMPL),
+            ("fragment", "//VTK::Light::Dec", _FRAGMENT_DEC),
+            (
+                "fragment",
+                "//VTK::Light::Impl",
+                surface_shader.lighting(variant) + _FRAGMENT_LOOKUP + shade,
+            ),
+        ]
+
+    def map_texture(self) -> vtkTexture:
+        return self.target.texture
+
+    def install(self, data: vtkDataSet) -> None:
+        super().install(data)
+        # VTK declares a custom uniform only once it has a value: set it
+        # before the first draw compiles the shader.
+        self.face_view(np.eye(3), parallel=False)
+
+    # -- per frame -------------------------------------------------------------------
+    def view_key(self, renderer: vtkRenderer, eye_to_world: np.ndarray) -> bytes:
+        camera = renderer.GetActiveCamera()
+        size = renderer.GetSize()
+        matrix = matrix_to_numpy(camera.GetCompositeProjectionTransformMatrix(1.0, -1, 1))
+        placed = matrix_to_numpy(self.actor.GetMatrix())
+        return b"".join(
+            [
+                np.round(matrix, 12).tobytes(),
+                np.round(placed, 12).tobytes(),
+                np.array([*size, camera.GetViewAngle()]).tobytes(),
+            ]
+        )
+
+    def prepare(self, background: Sequence[float]) -> None:
+        if self.target.size == (0, 0):
+            self.target.ensure_size(1, 1)
+            self.target.clear(background)
+
+    def _current_plane(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Centre, reflective-side normal and outline points, redone when the mesh or
+        its transform changes."""
+        data = mapper_input(self.actor)
+        key = (self.actor.GetMTime(), data.GetMTime() if data is not None else None)
+        if key != self._plane_key:
+            surface = world_surface(self.actor)
+            center, normal, _ = mirror.fit_plane(surface.points)
+            normal = mirror.orient_normal(normal, surface.point_data["Normals"])
+            self._plane, self._plane_key = (center, normal, _outline(surface.points)), key
+        return self._plane
+
+    def render_views(self, job: CaptureJob, views: list[int]) -> None:
+        camera = self.renderer.GetActiveCamera()
+        center, normal, outline = self._current_plane()
+        eye = np.asarray(camera.GetPosition(), dtype=float)
+        self._front = bool(normal @ (eye - center) > 0)
+        if not self._front or camera.GetParallelProjection():
+            return  # from behind the mirror shows its surface; parallel views: see docs
+        width, height = self.renderer.GetSize()
+        aspect = width / max(height, 1)
+        view = matrix_to_numpy(camera.GetViewTransformMatrix())
+        projection = matrix_to_numpy(camera.GetProjectionTransformMatrix(aspect, -1, 1))
+        rect = mirror.footprint(outline, projection @ view)
+        if rect is None:
+            return  # off screen: nothing to show
+        # Snapped to whole screen pixels, so that at 1:1 every texel centre is
+        # a pixel centre and the lookup resamples nothing.
+        rect, (pixels_w, pixels_h) = _snap(rect, width, height)
+        # The main view's edges are antialiased (PyVista's MSAA); 2x2 texels
+        # per pixel, averaged by the bilinear lookup, give the mirror's the same.
+        samples = 2 if self.window.GetMultiSamples() > 1 else 1
+        cap = MAX_EDGE if self.options.resolution == "auto" else int(self.options.resolution)
+        scale = min(float(samples), cap / max(pixels_w, pixels_h))
+        size = (max(1, round(pixels_w * scale)), max(1, round(pixels_h * scale)))
+        cropped = mirror.crop_projection(projection, rect)
+        reflect = mirror.reflection_matrix(center, normal)
+        # Keep what lies beyond the mirror once mirrored: n . q <= n . c.
+        plane_eye = np.linalg.inv(view).T @ np.r_[-normal, normal @ center]
+        self._render(job, cropped, mirror.oblique_near_plane(cropped, plane_eye), reflect, size)
+        self._world_to_texture = cropped @ view
+
+    def _render(self, job: CaptureJob, lookup, projection, reflect, size) -> None:
+        ren = self.view_renderer
+        if [id(p) for p in job.props] != [id(p) for p in self._props]:
+            detach_props(ren)
+            for prop in job.props:
+                ren.AddViewProp(prop)
+            self._props = list(job.props)
+        ren.RemoveAllLights()
+        for light in job.lights:
+            ren.AddLight(light)
+        ren.SetBackground(*job.background)
+        camera = ren.GetActiveCamera()
+        camera.DeepCopy(self.renderer.GetActiveCamera())
+        camera.SetModelTransformMatrix(_vtk_matrix(reflect))
+        camera.SetExplicitProjectionTransformMatrix(_vtk_matrix(projection))
+        camera.UseExplicitProjectionTransformMatrixOn()
+        self.target.ensure_size(*size)
+        if job.before_view is not None:
+            eye_to_world = np.linalg.inv(matrix_to_numpy(camera.GetViewTransformMatrix()))[:3, :3]
+            job.before_view(reflect[:3, :3] @ eye_to_world)
+        with (
+            saved_framebuffers(self.window),
+            virtual_window(self.window, *size) as virtual,
+            _mirrored_winding(),
+        ):
+            ren.SetViewport(0.0, 0.0, size[0] / virtual[0], size[1] / virtual[1])
+            self.target.bind_for_drawing()
+            ren.Render()
+        self.views_done += 1
+
+    def finish(self, job: CaptureJob) -> None:
+        """The mirrored view is the map: nothing more to do."""
+
+    def face_view(self, eye_to_map: np.ndarray, *, parallel: bool) -> None:
+        super().face_view(eye_to_map, parallel=parallel)
+        placed = matrix_to_numpy(self.actor.GetMatrix())
+        to_texture = self._world_to_texture @ placed
+        shader_property = self.actor.GetShaderProperty()
+        reflectivity = self.options.reflectivity if self._front and not parallel else 0.0
+        for uniforms in (
+            shader_property.GetVertexCustomUniforms(),
+            shader_property.GetFragmentCustomUniforms(),
+        ):
+            uniforms.SetUniformf("pvenvmapReflectivity", float(reflectivity))
+        # column-major, as GLSL reads it
+        shader_property.GetVertexCustomUniforms().SetUniformMatrix4x4(
+            "pvenvmapMCToMirror", [float(x) for x in to_texture.T.ravel()]
+        )
+
+    # -- what the user can read --------------------------------------------------------
+    def images(self) -> dict[str, np.ndarray]:
+        if self.target.size in ((0, 0), (1, 1)):
+            return {}
+        return {"mirror_view": self.target.read_rgb()}
+
+    @property
+    def face_size(self) -> int:
+        return max(self.target.size)
+
+    @property
+    def views_rendered(self) -> int:
+        return self.views_done
+
+    @property
+    def drawn_props(self) -> list:
+        return list(self._props)
+
+    def release(self) -> None:
+        detach_props(self.view_renderer)
+        self.view_renderer.RemoveAllLights()
+        self._props = []
+        self.target.release()
+        super().release()
+
+
+def _outline(points: np.ndarray, limit: int = 4096) -> np.ndarray:
+    """Enough of a flat mesh's points to bound its footprint: all of them, or a
+    sample plus the corners of its bounding box when there are many."""
+    if len(points) <= limit:
+        return points
+    pick = np.linspace(0, len(points) - 1, limit).astype(int)
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    corners = np.array(np.meshgrid(*zip(lo, hi, strict=True))).reshape(3, -1).T
+    return np.vstack([points[pick], corners])
+
+
+def _snap(rect, width: int, height: int):
+    """``rect`` (NDC) grown to whole pixels of a ``width`` x ``height`` view, and its size."""
+    x0 = math.floor((rect[0] + 1) / 2 * width)
+    x1 = max(math.ceil((rect[1] + 1) / 2 * width), x0 + 1)
+    y0 = math.floor((rect[2] + 1) / 2 * height)
+    y1 = max(math.ceil((rect[3] + 1) / 2 * height), y0 + 1)
+    snapped = (2 * x0 / width - 1, 2 * x1 / width - 1, 2 * y0 / height - 1, 2 * y1 / height - 1)
+    return snapped, (x1 - x0, y1 - y0)
+
+
+def _vtk_matrix(m: np.ndarray) -> vtkMatrix4x4:
+    out = vtkMatrix4x4()
+    for i in range(4):
+        for j in range(4):
+            out.SetElement(i, j, float(m[i, j]))
+    return out
