@@ -17,7 +17,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .geometry import shape
-from .render import vtk_data
+from .render import actor_data
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
@@ -125,7 +129,7 @@ class SceneChecks:
 
     def check_shape(self) -> None:
         """Warn if the reflector is concave (it would see itself)."""
-        surface = vtk_data.world_surface(self.actor)
+        surface = actor_data.world_surface(self.actor)
         # Cast about the reflector's own centre: far from the origin, world
         # coordinates leave too few digits for the rays' start offset.
         surface.points = surface.points - np.asarray(surface.center)
@@ -133,7 +137,7 @@ class SceneChecks:
             surface.points,
             surface.point_data["Normals"],
             closed=surface.n_open_edges == 0,
-            cast=vtk_data.ray_caster(surface),
+            cast=actor_data.ray_caster(surface),
         )
         if seen > shape.CONCAVE_FRACTION:
             self.warn_once(
@@ -226,7 +230,7 @@ def _is_closed(data: vtkDataSet) -> bool:
     return surface.n_open_edges == 0
 
 
-def _sampled_points_and_normals(data: vtkDataSet, sample):
+def _sampled_points_and_normals(data: vtkDataSet, sample: ArrayLike):
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
     normals = data.GetPointData().GetNormals()
@@ -236,14 +240,14 @@ def _sampled_points_and_normals(data: vtkDataSet, sample):
     return points[sample].astype(float), vtk_to_numpy(normals)[sample].astype(float)
 
 
-def _surface_distance(prop: vtkProp3D, point) -> float:
+def _surface_distance(prop: vtkProp3D, point: ArrayLike) -> float:
     """Distance from a world point to an actor's surface (vtkCellLocator)."""
     from .render import vtk_classes as vtk
 
     data = prop.GetMapper().GetInput() if prop.IsA("vtkActor") and prop.GetMapper() else None
     if data is None or data.GetNumberOfCells() == 0:
         return shape.bounds_distance(point, prop.GetBounds())
-    matrix = vtk_data.matrix_to_numpy(prop.GetMatrix())
+    matrix = actor_data.matrix_to_numpy(prop.GetMatrix())
     inverse = np.linalg.inv(matrix)
     local = inverse[:3, :3] @ np.asarray(point, float) + inverse[:3, 3]
     locator = vtk.vtkCellLocator()

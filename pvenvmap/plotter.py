@@ -22,7 +22,7 @@ from pyvista.plotting.renderer import Renderer
 from . import diagnostics
 from .options import ReflectionOptions, parse_options
 from .reflector import DynamicReflection
-from .render.vtk_data import eye_to_world, surface_cell_count
+from .render.actor_data import eye_to_world, surface_cell_count
 
 if TYPE_CHECKING:
     from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer

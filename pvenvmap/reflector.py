@@ -21,9 +21,13 @@ from .diagnostics import SceneChecks
 from .geometry import sizing
 from .methods.base import CaptureJob, Method
 from .options import ReflectionOptions
-from .render import vtk_data
+from .render import actor_data
 from .render.cube_capture import scene_props, world_lights
 from .render.proxies import ProxyCache
+
+if TYPE_CHECKING:
+    from vtkmodules.vtkRenderingCore import vtkLight
+
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
@@ -149,7 +153,7 @@ class DynamicReflection:
 
     def _radius(self) -> float:
         """Bounding-sphere radius about the centroid (world units), cached."""
-        data = vtk_data.mapper_input(self.actor)
+        data = actor_data.mapper_input(self.actor)
         key = (self.actor.GetMTime(), data.GetMTime() if data is not None else None)
         if key != self._radius_key:
             points = _world_points(self.actor)
@@ -179,7 +183,13 @@ class DynamicReflection:
             return sizing.auto_face_size(self.screen_diameter())
         return int(self.options.resolution)
 
-    def _scene_key(self, props: Sequence[vtkProp3D], lights, eye_to_world: np.ndarray, face_size):
+    def _scene_key(
+        self,
+        props: Sequence[vtkProp3D],
+        lights: Sequence[vtkLight],
+        eye_to_world: np.ndarray,
+        face_size,
+    ):
         scene = tuple((id(p), p.GetRedrawMTime(), p.GetVisibility()) for p in props)
         # World-space light parameters, not MTimes: VTK touches camera lights
         # every frame.  A headlight moves with the camera, so it does change
@@ -230,9 +240,10 @@ class DynamicReflection:
             one's capture, and their lookups are turned to each capture camera.
         """
         self._others = [o for o in others if o is not self]
-        eye_to_world = vtk_data.eye_to_world(self.renderer)
-        data = vtk_data.mapper_input(self.actor)
-        if data is None or data.GetNumberOfPoints() == 0 or vtk_data.surface_cell_count(data) == 0:
+        eye_to_world = actor_data.eye_to_world(self.renderer)
+        data = actor_data.mapper_input(self.actor)
+        empty = data is None or data.GetNumberOfPoints() == 0
+        if empty or actor_data.surface_cell_count(data) == 0:
             # Emptied for the moment: there is nothing to mirror, and the map
             # waits for the mesh to be refilled (its data change recaptures).
             self.face_view(eye_to_world)
@@ -258,7 +269,9 @@ class DynamicReflection:
             self._capture_some(props, lights, face_size)
         self.face_view(eye_to_world)
 
-    def _capture_some(self, props: Sequence[vtkProp3D], lights, face_size: int) -> None:
+    def _capture_some(
+        self, props: Sequence[vtkProp3D], lights: Sequence[vtkLight], face_size: int
+    ) -> None:
         # Time slicing spreads the updates of a map that is already shown;
         # until the first one is complete there is none to show.
         count = self.options.faces_per_frame if self.captures else self.method.views
@@ -273,13 +286,15 @@ class DynamicReflection:
         # light uniforms only once the camera's MTime passes the time they
         # were last set: without this a still camera's frame draws the scene
         # with the last capture camera's projection and lights.
-        vtk_data.touch_cameras(self.window)
+        actor_data.touch_cameras(self.window)
         if not self._pending_views:
             self.method.finish(job)
             self._map_frame = self._pending_frame
             self.captures += 1
 
-    def _job(self, props: Sequence[vtkProp3D], lights, face_size: int) -> CaptureJob:
+    def _job(
+        self, props: Sequence[vtkProp3D], lights: Sequence[vtkLight], face_size: int
+    ) -> CaptureJob:
         centroid = self.centroid()
         drawn, clip = self._drawn_and_clip(
             props, centroid, face_size, self.method.capture_scale(face_size)
@@ -356,13 +371,13 @@ def check_reflector(actor: Any):
             "a reflector must be a single mesh, not a MultiBlock: combine its blocks first "
             "(mesh.combine().extract_surface())"
         )
-    data = vtk_data.mapper_input(actor)
+    data = actor_data.mapper_input(actor)
     if data is None:
         raise TypeError(
             f"a reflector must draw a single data set; its mapper ({mapper.GetClassName()}) "
             "has none"
         )
-    if data.GetNumberOfCells() and vtk_data.surface_cell_count(data) == 0:
+    if data.GetNumberOfCells() and actor_data.surface_cell_count(data) == 0:
         raise ValueError(
             "a reflector needs a surface (polygons, triangle strips or 2D/3D cells); this "
             f"{data.GetClassName()} has {data.GetNumberOfCells()} cells, none of them a surface "
@@ -374,9 +389,9 @@ def check_reflector(actor: Any):
 def _world_points(actor: vtkActor) -> np.ndarray:
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
-    data = vtk_data.mapper_input(actor)
+    data = actor_data.mapper_input(actor)
     if data is None or not hasattr(data, "GetPoints") or data.GetPoints() is None:
         return np.zeros((0, 3))
     points = vtk_to_numpy(data.GetPoints().GetData()).astype(float)
-    matrix = vtk_data.matrix_to_numpy(actor.GetMatrix())
+    matrix = actor_data.matrix_to_numpy(actor.GetMatrix())
     return points @ matrix[:3, :3].T + matrix[:3, 3]

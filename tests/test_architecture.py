@@ -28,7 +28,7 @@ def _imports(path: Path) -> list[tuple[int, str]]:
 
 
 def test_geometry_is_pure_numpy_by_its_imports():
-    allowed = {"__future__", "math", "typing", "numpy", "dataclasses", "itertools"}
+    allowed = {"__future__", "collections", "dataclasses", "itertools", "math", "numpy", "typing"}
     for path in (PACKAGE / "geometry").glob("*.py"):
         for level, module in _imports(path):
             if level == 0:

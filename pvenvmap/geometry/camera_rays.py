@@ -6,7 +6,12 @@ and a pixel's ray passes through its centre.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
 
 
 def camera_rays(composite_matrix, width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
@@ -41,7 +46,9 @@ def camera_rays(composite_matrix, width: int, height: int) -> tuple[np.ndarray, 
     return near, directions
 
 
-def ray_box_exit(origins, directions, bounds) -> tuple[np.ndarray, np.ndarray]:
+def ray_box_exit(
+    origins: ArrayLike, directions: ArrayLike, bounds: ArrayLike
+) -> tuple[np.ndarray, np.ndarray]:
     """Where rays starting inside an axis-aligned box leave it.
 
     Parameters
@@ -70,7 +77,7 @@ def ray_box_exit(origins, directions, bounds) -> tuple[np.ndarray, np.ndarray]:
     return 2 * axis + (d[rows, axis] > 0), t[rows, axis]
 
 
-def ray_sphere(origins, directions, center, radius) -> np.ndarray:
+def ray_sphere(origins: ArrayLike, directions: ArrayLike, center: ArrayLike, radius) -> np.ndarray:
     """Distance to the first hit on a sphere (``inf`` where missed).
 
     Parameters

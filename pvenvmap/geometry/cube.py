@@ -21,9 +21,15 @@ array([0., 0., 1.])
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from collections.abc import Sequence
+
+    from numpy.typing import ArrayLike
+
 
 FACE_NAMES = ("front", "left", "back", "right", "top", "bottom")
 """Faces in the seed's order; also their slot order in the atlas."""
@@ -153,7 +159,7 @@ def face_frames(eye_to_world=None) -> tuple[FaceFrame, ...]:
     )
 
 
-def eye_to_world_from_view_matrix(view_matrix) -> np.ndarray:
+def eye_to_world_from_view_matrix(view_matrix: ArrayLike) -> np.ndarray:
     """Rotation from eye to world coordinates.
 
     Parameters
@@ -202,7 +208,7 @@ def view_angle_degrees(scale: float) -> float:
     return float(np.degrees(2.0 * np.arctan(scale)))
 
 
-def face_coordinates(directions, frame: FaceFrame) -> np.ndarray:
+def face_coordinates(directions: ArrayLike, frame: FaceFrame) -> np.ndarray:
     """Project directions onto a face's image plane.
 
     Parameters
@@ -221,7 +227,9 @@ def face_coordinates(directions, frame: FaceFrame) -> np.ndarray:
     return np.column_stack([(d @ frame.right) / depth, (d @ frame.up) / depth])
 
 
-def face_of_direction(directions, frames=None) -> np.ndarray:
+def face_of_direction(
+    directions: ArrayLike, frames: Sequence[FaceFrame] | None = None
+) -> np.ndarray:
     """Index of the face each direction falls on.
 
     Parameters
@@ -240,7 +248,7 @@ def face_of_direction(directions, frames=None) -> np.ndarray:
     return np.argmax(d @ forwards.T, axis=1)
 
 
-def atlas_coordinates(face_index, face_ab, scale: float = 1.0) -> np.ndarray:
+def atlas_coordinates(face_index: ArrayLike, face_ab, scale: float = 1.0) -> np.ndarray:
     """Texture coordinates into the 2x3 atlas.
 
     Parameters
@@ -268,7 +276,9 @@ def atlas_coordinates(face_index, face_ab, scale: float = 1.0) -> np.ndarray:
     )
 
 
-def direction_to_atlas(directions, scale: float = 1.0, frames=None) -> np.ndarray:
+def direction_to_atlas(
+    directions: ArrayLike, scale: float = 1.0, frames: Sequence[FaceFrame] | None = None
+) -> np.ndarray:
     """Cube-map lookup: atlas texture coordinates of each direction.
 
     Parameters
@@ -293,7 +303,9 @@ def direction_to_atlas(directions, scale: float = 1.0, frames=None) -> np.ndarra
     return atlas_coordinates(faces, ab, scale)
 
 
-def atlas_to_direction(uv, scale: float = 1.0, frames=None) -> np.ndarray:
+def atlas_to_direction(
+    uv: ArrayLike, scale: float = 1.0, frames: Sequence[FaceFrame] | None = None
+) -> np.ndarray:
     """Inverse of :func:`direction_to_atlas` (unit directions).
 
     Parameters

@@ -30,14 +30,20 @@ Examples
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
 
 FLAT_TOLERANCE = 1e-5
 """A mesh is flat when no point leaves its best plane by more than this
 fraction of its extent (single-precision points of a plane are well inside)."""
 
 
-def fit_plane(points) -> tuple[np.ndarray, np.ndarray, float]:
+def fit_plane(points: ArrayLike) -> tuple[np.ndarray, np.ndarray, float]:
     """Least-squares plane of a point set.
 
     Parameters
@@ -67,14 +73,14 @@ def fit_plane(points) -> tuple[np.ndarray, np.ndarray, float]:
     return center, normal / np.linalg.norm(normal), deviation
 
 
-def orient_normal(normal, normals) -> np.ndarray:
+def orient_normal(normal: ArrayLike, normals: ArrayLike) -> np.ndarray:
     """``normal`` turned to agree with the mean of a mesh's ``(n, 3)`` normals."""
     n = np.asarray(normal, dtype=float)
     mean = np.asarray(normals, dtype=float).reshape(-1, 3).sum(axis=0)
     return -n if float(mean @ n) < 0 else n
 
 
-def reflection_matrix(center, normal) -> np.ndarray:
+def reflection_matrix(center: ArrayLike, normal: ArrayLike) -> np.ndarray:
     """(4, 4) reflection through the plane at ``center`` with unit ``normal``.
 
     ``x -> x - 2 ((x - c) . n) n``; its own inverse, determinant -1.
@@ -88,7 +94,7 @@ def reflection_matrix(center, normal) -> np.ndarray:
     return m
 
 
-def crop_projection(projection, rect) -> np.ndarray:
+def crop_projection(projection: ArrayLike, rect: ArrayLike) -> np.ndarray:
     """The projection narrowed to ``rect`` of its normalised device square.
 
     Parameters
@@ -112,7 +118,7 @@ def crop_projection(projection, rect) -> np.ndarray:
     return crop @ np.asarray(projection, dtype=float)
 
 
-def oblique_near_plane(projection, plane_eye) -> np.ndarray:
+def oblique_near_plane(projection: ArrayLike, plane_eye: ArrayLike) -> np.ndarray:
     """Replace a perspective projection's near plane with a plane in eye space.
 
     Parameters
@@ -140,7 +146,9 @@ def oblique_near_plane(projection, plane_eye) -> np.ndarray:
     return p
 
 
-def footprint(points_world, world_to_clip) -> tuple[float, float, float, float] | None:
+def footprint(
+    points_world: ArrayLike, world_to_clip: ArrayLike
+) -> tuple[float, float, float, float] | None:
     """The normalised-device rectangle a point set covers on screen.
 
     Parameters

@@ -9,7 +9,13 @@ warnings that use them are in :mod:`pvenvmap.diagnostics`.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
 
 NEAR_RATIO = 2.0
 """An object whose surface comes within this many reflector radii of the
@@ -27,7 +33,7 @@ again is an inside that no camera outside can see (a sphere with a hole, a
 scanned model open at its base); it is left out of the concavity check."""
 
 
-def bounds_distance(point, bounds) -> float:
+def bounds_distance(point: ArrayLike, bounds: ArrayLike) -> float:
     """Distance from ``point`` to an axis-aligned box (0 inside; inf if empty)."""
     c = np.asarray(point, dtype=float)
     lo, hi = np.array(bounds[0::2], float), np.array(bounds[1::2], float)
@@ -37,7 +43,13 @@ def bounds_distance(point, bounds) -> float:
 
 
 def self_visibility(
-    vertices, normals, *, closed: bool, cast, samples: int = 400, seed: int = 0
+    vertices: ArrayLike,
+    normals: ArrayLike,
+    *,
+    closed: bool,
+    cast,
+    samples: int = 400,
+    seed: int = 0,
 ) -> float:
     """Fraction of mirror rays off the surface that hit the surface again.
 
@@ -56,7 +68,7 @@ def self_visibility(
     cast : callable
         ``cast(origins, directions) -> (n,) bool``: whether each ray hits the
         surface (the renderer passes VTK's cell locator,
-        :func:`pvenvmap.render.vtk_data.ray_caster`).
+        :func:`pvenvmap.render.actor_data.ray_caster`).
     samples : int, default: 400
         Vertices sampled.
     seed : int, default: 0
@@ -96,14 +108,14 @@ def self_visibility(
     return fractions[0]
 
 
-def _unit_rows(vectors, index):
+def _unit_rows(vectors: ArrayLike, index):
     """The rows of ``vectors`` of non-zero finite length, normalised, and their ``index``."""
     length = np.linalg.norm(vectors, axis=1)
     ok = np.isfinite(length) & (length > 1e-12)
     return vectors[ok] / length[ok, None], np.asarray(index)[ok]
 
 
-def tangent_plane_score(points, normals, *, closed: bool) -> float:
+def tangent_plane_score(points: ArrayLike, normals: ArrayLike, *, closed: bool) -> float:
     """How far a sampled surface is from convex: a cheap pre-test for :func:`self_visibility`.
 
     On a convex surface every point lies behind every other point's tangent

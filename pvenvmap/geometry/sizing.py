@@ -27,10 +27,15 @@ Examples
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .spheremap import ERROR_AT_32_DEGREES
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
 
 MIN_FACE = 32
 """Smallest automatic face edge (pixels)."""
@@ -59,7 +64,7 @@ def power_of_two_at_least(x: float) -> int:
     return 1 << (max(math.ceil(x), 1) - 1).bit_length()
 
 
-def sphere_half_angle(eye, center, radius: float) -> float:
+def sphere_half_angle(eye: ArrayLike, center: ArrayLike, radius: float) -> float:
     """Half the angle a sphere subtends seen from ``eye`` (radians).
 
     Parameters
@@ -86,8 +91,8 @@ def sphere_half_angle(eye, center, radius: float) -> float:
 
 
 def screen_diameter(
-    eye,
-    center,
+    eye: ArrayLike,
+    center: ArrayLike,
     radius: float,
     *,
     height: int,
@@ -210,7 +215,7 @@ def disc_subdivisions(requested: int | str, face_size: int, map_size: int) -> in
     return int(requested)
 
 
-def face_pixels_across(centroid, bounds, face_size: int) -> float:
+def face_pixels_across(centroid: ArrayLike, bounds: ArrayLike, face_size: int) -> float:
     """Approximate extent (pixels) of a bounded actor in a 90-degree face.
 
     Parameters
@@ -253,7 +258,9 @@ def proxy_divisions(across: float, face_size: int) -> int:
     return int(min(power_of_two_at_least(cells), MAX_PROXY_DIVISIONS))
 
 
-def clipping_range(centroid, bounds_list, *, scale: float = 1.0, floor_ratio: float = 1e-5):
+def clipping_range(
+    centroid: ArrayLike, bounds_list, *, scale: float = 1.0, floor_ratio: float = 1e-5
+):
     """Near and far planes that keep every bounded prop in view.
 
     Parameters

@@ -29,11 +29,15 @@ array([[0.85355339, 0.5       ]])
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
 from . import cube
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
 
 # Radius of the skirt outside the rim: pixels just outside the disc get the
 # colour of the singular direction instead of the background, so bilinear
@@ -45,7 +49,7 @@ SKIRT_RADIUS = 1.08
 ERROR_AT_32_DEGREES = 0.23
 
 
-def reflect(incident, normals) -> np.ndarray:
+def reflect(incident: ArrayLike, normals: ArrayLike) -> np.ndarray:
     """Mirror reflection of incident directions.
 
     Parameters
@@ -67,7 +71,7 @@ def reflect(incident, normals) -> np.ndarray:
     return i - 2.0 * np.sum(i * n, axis=1, keepdims=True) * n
 
 
-def direction_to_disc(directions) -> np.ndarray:
+def direction_to_disc(directions: ArrayLike) -> np.ndarray:
     """Disc position of each eye-space direction.
 
     Parameters
@@ -92,7 +96,7 @@ def direction_to_disc(directions) -> np.ndarray:
     return out
 
 
-def direction_to_spheremap(directions) -> np.ndarray:
+def direction_to_spheremap(directions: ArrayLike) -> np.ndarray:
     """``GL_SPHERE_MAP`` texture coordinates.
 
     Parameters
@@ -108,7 +112,7 @@ def direction_to_spheremap(directions) -> np.ndarray:
     return 0.5 + 0.5 * direction_to_disc(directions)
 
 
-def spheremap_to_direction(st) -> np.ndarray:
+def spheremap_to_direction(st: ArrayLike) -> np.ndarray:
     """Inverse of :func:`direction_to_spheremap`.
 
     Parameters
@@ -132,7 +136,7 @@ def spheremap_to_direction(st) -> np.ndarray:
     return np.column_stack([p[:, 0] * lateral, p[:, 1] * lateral, z])
 
 
-def reflection_angle_degrees(directions) -> np.ndarray:
+def reflection_angle_degrees(directions: ArrayLike) -> np.ndarray:
     """Angle (degrees) of each eye-space direction from the view axis (+z)."""
     d = np.atleast_2d(np.asarray(directions, dtype=float))
     d = d / np.linalg.norm(d, axis=1, keepdims=True)
@@ -200,7 +204,7 @@ def _polar_face(frame: cube.FaceFrame, n: int, rings: int):
     return d, ab, quads, boundary
 
 
-def signed_areas(points_2d, triangles) -> np.ndarray:
+def signed_areas(points_2d, triangles: ArrayLike) -> np.ndarray:
     """Signed area of each triangle (positive when counter-clockwise).
 
     Parameters
@@ -252,7 +256,7 @@ def disc_mesh(*, subdivisions: int = 16, scale: float = 1.0, rings: int | None =
     points, tcoords, dirs, faces, tris = [], [], [], [], []
     offset = 0
 
-    def emit(face_index, d, ab, quads, disc=None):
+    def emit(face_index: ArrayLike, d, ab, quads: ArrayLike, disc=None):
         nonlocal offset
         unit = d / np.linalg.norm(d, axis=1, keepdims=True)
         xy = direction_to_disc(unit) if disc is None else disc

@@ -19,6 +19,12 @@ from .registry import register
 from .shaded import ShadedMethod
 
 if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
+    from ..geometry.cube import FaceFrame
+
+
+if TYPE_CHECKING:
     from collections.abc import Sequence
 
     from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer, vtkTexture
@@ -27,12 +33,12 @@ if TYPE_CHECKING:
     from ..render.surface_shader import ShaderVariant
 
 
-def _vec3_array(name: str, vectors) -> str:
+def _vec3_array(name: str, vectors: ArrayLike) -> str:
     items = ", ".join("vec3({:.1f}, {:.1f}, {:.1f})".format(*v) for v in vectors)
     return f"const vec3 {name}[6] = vec3[6]({items});"
 
 
-def cube_lookup_glsl(frames=None) -> str:
+def cube_lookup_glsl(frames: Sequence[FaceFrame] | None = None) -> str:
     """GLSL function ``pvenvmapCubeMap(vec3 d) -> vec2`` (atlas coordinates).
 
     Generated from :func:`pvenvmap.geometry.cube.face_frames` so that the shader and

@@ -22,6 +22,10 @@ from .cube_faces import CubeFacesMethod
 from .registry import register
 
 if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
+
+if TYPE_CHECKING:
     from vtkmodules.vtkCommonDataModel import vtkDataSet
     from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
 
@@ -66,7 +70,7 @@ def split_atlas(atlas_bottom_up: np.ndarray) -> list[np.ndarray]:
     ]
 
 
-def cube_map_texture(faces) -> vtk.vtkTexture:
+def cube_map_texture(faces: ArrayLike) -> vtk.vtkTexture:
     """A ``vtkTexture`` cube map from six bottom-up RGB faces in GL order."""
     texture = vtk.vtkTexture()
     texture.CubeMapOn()

@@ -25,13 +25,17 @@ from vtkmodules.vtkCommonMath import vtkMatrix4x4
 from ..geometry import mirror
 from ..render import surface_shader
 from ..render import vtk_classes as vtk
+from ..render.actor_data import mapper_input, matrix_to_numpy, world_surface
 from ..render.cube_capture import detach_props
 from ..render.framebuffers import RenderTarget, saved_framebuffers, virtual_window
 from ..render.surface_shader import ShaderVariant
-from ..render.vtk_data import mapper_input, matrix_to_numpy, world_surface
 from .base import CaptureJob
 from .registry import register
 from .shaded import ShadedMethod
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
@@ -233,7 +237,9 @@ class PlanarMethod(ShadedMethod):
         self._render(job, cropped, mirror.oblique_near_plane(cropped, plane_eye), reflect, size)
         self._world_to_texture = cropped @ view
 
-    def _render(self, job: CaptureJob, lookup, projection, reflect, size) -> None:
+    def _render(
+        self, job: CaptureJob, lookup: ArrayLike, projection: ArrayLike, reflect: ArrayLike, size
+    ) -> None:
         ren = self.view_renderer
         if [id(p) for p in job.props] != [id(p) for p in self._props]:
             detach_props(ren)
@@ -319,7 +325,7 @@ def _outline(points: np.ndarray, limit: int = 4096) -> np.ndarray:
     return np.vstack([points[pick], corners])
 
 
-def _snap(rect, width: int, height: int):
+def _snap(rect: ArrayLike, width: int, height: int):
     """``rect`` (NDC) grown to whole pixels of a ``width`` x ``height`` view, and its size."""
     x0 = math.floor((rect[0] + 1) / 2 * width)
     x1 = max(math.ceil((rect[1] + 1) / 2 * width), x0 + 1)

@@ -1,7 +1,7 @@
 """VTK and OpenGL plumbing: what the methods draw with.
 
 ``vtk_classes``     the VTK classes pvenvmap uses, from their own modules
-``vtk_data``        VTK data and cameras to numpy (matrices, surfaces, cell counts)
+``actor_data``        VTK data and cameras to numpy (matrices, surfaces, cell counts)
 ``framebuffers``    render targets, drawn copies, GL state and errors
 ``cube_capture``    six face renderers filling the 2x3 atlas (stage 1)
 ``disc_remap``      the disc mesh rendered into a sphere map (stage 2)

@@ -10,14 +10,24 @@ wait for the face to finish (docs/performance.md, "Measured choices").
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from ..geometry import cube
 from . import vtk_classes as vtk
 from .framebuffers import RenderTarget, saved_framebuffers, virtual_window
 
+if TYPE_CHECKING:
+    from collections.abc import Sequence
 
-def _is_capturable(prop) -> bool:
+    from numpy.typing import ArrayLike
+    from vtkmodules.vtkRenderingCore import vtkLight, vtkProp3D, vtkRenderer, vtkRenderWindow
+
+    from ..geometry.cube import FaceFrame
+
+
+def _is_capturable(prop: vtkProp3D) -> bool:
     # Screen-space props (text, scalar bars) and camera-bound axes would be
     # drawn into every face; they are not part of the world.
     if not isinstance(prop, vtk.vtkProp3D):
@@ -38,7 +48,7 @@ def scene_props(renderer, exclude=()) -> list:
     return out
 
 
-def detach_props(renderer) -> None:
+def detach_props(renderer: vtkRenderer) -> None:
     """Take every prop out of a capture renderer without releasing its GPU data.
 
     ``vtkRenderer.RemoveViewProp`` (and ``RemoveAllViewProps``) also releases
@@ -52,7 +62,7 @@ def detach_props(renderer) -> None:
     props.RemoveAllItems()
 
 
-def world_lights(renderer) -> list:
+def world_lights(renderer: vtkRenderer) -> list:
     """Copies of ``renderer``'s lights fixed in world space.
 
     Headlights and camera lights follow the main camera; in a capture they
@@ -89,7 +99,7 @@ class CubeCapture:
         The plotter's window.
     """
 
-    def __init__(self, render_window) -> None:
+    def __init__(self, render_window: vtkRenderWindow) -> None:
         self._window = render_window
         self.renderers = []
         for _ in cube.FACE_NAMES:
@@ -105,7 +115,9 @@ class CubeCapture:
         self._props: list = []
         self.faces_rendered = 0
 
-    def _sync(self, props, lights, background) -> None:
+    def _sync(
+        self, props: Sequence[vtkProp3D], lights: Sequence[vtkLight], background: ArrayLike
+    ) -> None:
         if [id(p) for p in props] != [id(p) for p in self._props]:
             for ren in self.renderers:
                 detach_props(ren)
@@ -121,15 +133,15 @@ class CubeCapture:
     def capture(
         self,
         *,
-        props,
-        lights,
-        background,
-        centroid,
-        frames,
+        props: Sequence[vtkProp3D],
+        lights: Sequence[vtkLight],
+        background: ArrayLike,
+        centroid: ArrayLike,
+        frames: Sequence[FaceFrame],
         face_size: int,
         scale: float,
-        clip,
-        faces=None,
+        clip: ArrayLike,
+        faces: ArrayLike | None = None,
         before_face=None,
     ) -> None:
         """Render faces into the atlas.

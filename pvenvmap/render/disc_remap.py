@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+from typing import TYPE_CHECKING
 
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
@@ -10,6 +11,11 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 from ..geometry import spheremap
 from . import vtk_classes as vtk
 from .framebuffers import RenderTarget, saved_framebuffers, virtual_window
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow
+
 
 # The disc needs nothing of VTK's polydata shader (lighting, clipping planes,
 # picking, coincident-topology offsets): a program that only samples the
@@ -75,7 +81,7 @@ class DiscRemap:
         The capture's 2x3 atlas.
     """
 
-    def __init__(self, render_window, atlas: RenderTarget) -> None:
+    def __init__(self, render_window: vtkRenderWindow, atlas: RenderTarget) -> None:
         self._window = render_window
         self.target = RenderTarget(render_window, depth=False)
         self.renderer = vtk.vtkRenderer()
@@ -117,7 +123,7 @@ class DiscRemap:
         self.mapper.SetInputData(polydata)
         self._mesh_key = key
 
-    def render(self, size: int, background) -> None:
+    def render(self, size: int, background: ArrayLike) -> None:
         """Draw the sphere map at ``size`` x ``size`` pixels (any size)."""
         self.target.ensure_size(size, size)
         self.renderer.SetBackground(*background)

@@ -12,10 +12,16 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import functools
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from . import vtk_classes as vtk
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow
+
 
 GL_DRAW_FRAMEBUFFER = 0x8CA9
 GL_SCISSOR_TEST = 0x0C11
@@ -36,7 +42,7 @@ def _gl_get_error():
     raise RuntimeError("no OpenGL library to ask glGetError from (libOpenGL.so.0 or libGL.so.1)")
 
 
-def gl_errors(render_window) -> list[int]:
+def gl_errors(render_window: vtkRenderWindow) -> list[int]:
     """Drain and return the OpenGL error codes pending in ``render_window``'s context.
 
     For tests and the soak benchmark: VTK's release builds do not check.
@@ -62,7 +68,7 @@ class RenderTarget:
         Whether to attach a depth buffer.
     """
 
-    def __init__(self, render_window, *, depth: bool = True) -> None:
+    def __init__(self, render_window: vtkRenderWindow, *, depth: bool = True) -> None:
         self._window = render_window
         self._depth = depth
         self.fbo = vtk.vtkOpenGLFramebufferObject()
@@ -99,7 +105,7 @@ class RenderTarget:
         self.texture.Modified()
         return True
 
-    def clear(self, rgb) -> None:
+    def clear(self, rgb: ArrayLike) -> None:
         """Fill the colour attachment with ``rgb`` (floats in [0, 1])."""
         with saved_framebuffers(self._window) as state:
             state.Push()
@@ -143,7 +149,7 @@ class RenderTarget:
 
 
 @contextlib.contextmanager
-def virtual_window(render_window, width: int, height: int):
+def virtual_window(render_window: vtkRenderWindow, width: int, height: int):
     """Let renderers sharing ``render_window`` draw into a framebuffer of any size.
 
     VTK clamps a renderer's viewport to the window (to its current tile), so
@@ -172,7 +178,7 @@ def virtual_window(render_window, width: int, height: int):
 
 
 @contextlib.contextmanager
-def saved_framebuffers(render_window):
+def saved_framebuffers(render_window: vtkRenderWindow):
     """Save and restore the draw and read framebuffer bindings."""
     state = render_window.GetState()
     state.PushFramebufferBindings()
@@ -214,7 +220,7 @@ class QuadCopier:
     render_window : vtkOpenGLRenderWindow
     """
 
-    def __init__(self, render_window) -> None:
+    def __init__(self, render_window: vtkRenderWindow) -> None:
         self._window = render_window
         self._program = None
         self._vao = vtk.vtkOpenGLVertexArrayObject()

@@ -10,8 +10,18 @@ drops actors under a pixel.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from ..geometry.sizing import face_pixels_across, proxy_divisions
 from . import vtk_classes as vtk
+
+if TYPE_CHECKING:
+    from collections.abc import Sequence
+
+    from numpy.typing import ArrayLike
+    from vtkmodules.vtkCommonDataModel import vtkDataSet
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkProp3D
+
 
 MIN_TRIANGLES_FOR_PROXY = 20_000
 """Smaller actors are always drawn as they are."""
@@ -20,11 +30,11 @@ TRIANGLES_PER_PIXEL = 4.0
 """An actor is proxied when it has more triangles than this per covered pixel."""
 
 
-def _triangles(data) -> int:
+def _triangles(data: vtkDataSet) -> int:
     return int(data.GetNumberOfCells()) if data is not None else 0
 
 
-def _proxyable(actor) -> bool:
+def _proxyable(actor: vtkActor) -> bool:
     """Solid-coloured or cell-coloured, untextured polygonal actors only.
 
     Clustering replaces the points, so point scalars and texture
@@ -51,7 +61,7 @@ class ProxyCache:
         self._entries: dict[int, tuple] = {}
         self.built = 0
 
-    def select(self, props, centroid, face_size: int) -> list:
+    def select(self, props: Sequence[vtkProp3D], centroid: ArrayLike, face_size: int) -> list:
         """What to draw in the faces instead of ``props``."""
         out = []
         for prop in props:
@@ -61,7 +71,7 @@ class ProxyCache:
             out.append(self._maybe_proxy(prop, across, face_size))
         return out
 
-    def _maybe_proxy(self, actor, across: float, face_size: int):
+    def _maybe_proxy(self, actor: vtkActor, across: float, face_size: int):
         if not _proxyable(actor):
             return actor
         data = actor.GetMapper().GetInput()
@@ -82,7 +92,7 @@ class ProxyCache:
         return proxy
 
     @staticmethod
-    def _build(actor, divisions: int):
+    def _build(actor: vtkActor, divisions: int):
         source = actor.GetMapper()
         cluster = vtk.vtkQuadricClustering()
         cluster.SetInputData(source.GetInput())

@@ -14,10 +14,18 @@ right way), and the final colour with lighting and edges mixed back in
 from __future__ import annotations
 
 import dataclasses
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .vtk_classes import VTK_FLAT
+
+if TYPE_CHECKING:
+    from collections.abc import Sequence
+
+    from vtkmodules.vtkCommonDataModel import vtkDataSet
+    from vtkmodules.vtkRenderingCore import vtkActor
+
 
 TEXTURE_NAME = "pvenvmapTexture"
 
@@ -153,7 +161,7 @@ class ShaderVariant:
     edges: bool = False
 
     @classmethod
-    def of(cls, actor, data, *, lit: bool) -> ShaderVariant:
+    def of(cls, actor: vtkActor, data: vtkDataSet, *, lit: bool) -> ShaderVariant:
         """The variant ``actor`` needs for the data set ``data`` it draws now."""
         prop = actor.GetProperty()
         point_normals = (
@@ -162,7 +170,9 @@ class ShaderVariant:
         return cls(lit=lit, point_normals=bool(point_normals), edges=bool(prop.GetEdgeVisibility()))
 
 
-def replacements(variant: ShaderVariant, lookup) -> list[tuple[str, str, str]]:
+def replacements(
+    variant: ShaderVariant, lookup: Sequence[tuple[str, str, str]]
+) -> list[tuple[str, str, str]]:
     """A method's full set of shader replacements ``(stage, tag, code)``.
 
     Parameters
@@ -194,7 +204,7 @@ def lighting(variant: ShaderVariant) -> str:
 _UNIFORMS = ("pvenvmapEyeToMap", "pvenvmapParallel", "pvenvmapReflectivity", "pvenvmapScale")
 
 
-def install(actor, code) -> None:
+def install(actor: vtkActor, code: Sequence[tuple[str, str, str]]) -> None:
     """Install shader replacements ``(stage, tag, code)`` on ``actor`` (:func:`replacements`)."""
     shader_property = actor.GetShaderProperty()
     add = {
@@ -206,7 +216,7 @@ def install(actor, code) -> None:
         add[stage](tag, True, text, False)
 
 
-def uninstall(actor, code) -> None:
+def uninstall(actor: vtkActor, code: Sequence[tuple[str, str, str]]) -> None:
     """Remove what :func:`install` added for ``code``, uniforms included."""
     shader_property = actor.GetShaderProperty()
     clear = {
@@ -224,7 +234,9 @@ def uninstall(actor, code) -> None:
             uniforms.RemoveUniform(name)
 
 
-def set_uniforms(actor, *, eye_to_map, parallel: bool, reflectivity: float, scale: float) -> None:
+def set_uniforms(
+    actor: vtkActor, *, eye_to_map, parallel: bool, reflectivity: float, scale: float
+) -> None:
     """Update the per-frame uniforms on both shader stages."""
     shader_property = actor.GetShaderProperty()
     # VTK passes the nine floats through untransposed and GLSL reads them

@@ -30,14 +30,19 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..diagnostics import quiet_accuracy_warnings
 from .measure import new_plotter
 
+if TYPE_CHECKING:
+    import pyvista as pv
+    from numpy.typing import ArrayLike
 
-def environment(pl, *, triangles: int = 250_000, seed: int = 0) -> None:
+
+def environment(pl: pv.Plotter, *, triangles: int = 250_000, seed: int = 0) -> None:
     """Lit, coloured objects around the origin with about ``triangles`` triangles."""
     import pyvista as pv
 
@@ -64,14 +69,14 @@ def _reflector(pl, options, *, center=(0.0, 0.0, 0.0)):
     return pl.add_mesh(mesh, dynamic_reflection=options)
 
 
-def _frame(pl) -> float:
+def _frame(pl: pv.Plotter) -> float:
     start = time.perf_counter()
     pl.render()
     pl.render_window.WaitForCompletion()
     return time.perf_counter() - start
 
 
-def _six_bare_faces(pl) -> float:
+def _six_bare_faces(pl: pv.Plotter) -> float:
     """Six face renders into their atlas slots: no remap, no checks, no bookkeeping."""
     from ..render.framebuffers import saved_framebuffers, virtual_window
 
@@ -191,7 +196,7 @@ def proxy_ratios(
 
     from .measure import error_against_truth
 
-    def build(triangles, decimate):
+    def build(triangles: ArrayLike, decimate):
         pl = new_plotter(256)
         res = max(int(math.sqrt(triangles / 2)), 8)
         pl.add_mesh(
@@ -252,7 +257,7 @@ def cold_start(*, repeats: int = 5) -> dict:
     """Import time added by pvenvmap, and first reflective over first plain frame."""
     env = {**os.environ, "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow"}
 
-    def run(code):
+    def run(code: str):
         out = subprocess.run(
             [sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True
         )
@@ -297,7 +302,7 @@ TARGETS = {
 }
 
 
-def plot(results: dict, path) -> None:
+def plot(results: dict, path: str | Path) -> None:
     """Bar chart of each ratio against its target."""
     import matplotlib
 

@@ -16,12 +16,17 @@ import math
 import sys
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..methods import ENVIRONMENT_METHODS as METHODS
 from . import measure
 from .scenes import CHART_SCENES, add_chart_scene
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
 
 FULL_SIZES = (32, 64, 128, 256, 512, 1024)
 QUICK_SIZES = (32, 128)
@@ -50,7 +55,7 @@ class Progress:
         self.stream.flush()
 
 
-def pareto_front(points) -> list[int]:
+def pareto_front(points: ArrayLike) -> list[int]:
     """Indices of points no other point beats in both time and error.
 
     Parameters
@@ -69,7 +74,14 @@ def pareto_front(points) -> list[int]:
     return front
 
 
-def run(*, sizes=FULL_SIZES, scenes=CHART_SCENES, methods=METHODS, window=None, frames=7):
+def run(
+    *,
+    sizes=FULL_SIZES,
+    scenes=CHART_SCENES,
+    methods=METHODS,
+    window: int | None = None,
+    frames: int = 7,
+):
     """Measure every point.
 
     Returns
@@ -97,7 +109,7 @@ def run(*, sizes=FULL_SIZES, scenes=CHART_SCENES, methods=METHODS, window=None, 
     return out
 
 
-def angular_table(*, methods=METHODS, resolution=256, window=400) -> dict:
+def angular_table(*, methods=METHODS, resolution=256, window: int = 400) -> dict:
     """Per-band angular error of every method in the direction-encoded sky."""
     return {
         m: measure.angular_errors(method=m, resolution=resolution, window=window) for m in methods
@@ -108,7 +120,7 @@ def _xy(p):
     return p.frame_ms, p.mean_error_centroid
 
 
-def plot(points, path) -> None:
+def plot(points: ArrayLike, path: str | Path) -> None:
     """Error against frame time, one panel per scene, Pareto front marked.
 
     x: milliseconds of a frame with a live update (``update="always"``);
@@ -156,7 +168,7 @@ def plot(points, path) -> None:
     plt.close(fig)
 
 
-def write(points, angular, output_dir) -> dict:
+def write(points: ArrayLike, angular: ArrayLike, output_dir) -> dict:
     """Write chart.png, chart.csv and chart.json; return the file paths."""
     output = Path(output_dir)
     output.mkdir(parents=True, exist_ok=True)
@@ -187,7 +199,7 @@ def write(points, angular, output_dir) -> dict:
     return {name: str(output / name) for name in ("chart.png", "chart.csv", "chart.json")}
 
 
-def load(path) -> tuple[list, dict]:
+def load(path: str | Path) -> tuple[list, dict]:
     """Points and angular table from a ``chart.json`` written before."""
     data = json.loads(Path(path).read_text())
     fields = set(measure.Measurement.__dataclass_fields__)

@@ -8,14 +8,19 @@ from __future__ import annotations
 import os
 import time
 from dataclasses import asdict, dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy import ndimage
 
 from ..diagnostics import quiet_accuracy_warnings
 from ..geometry import spheremap
-from ..render import vtk_data
+from ..render import actor_data
 from ..truth import metrics, reference
+
+if TYPE_CHECKING:
+    import pyvista as pv
+    from numpy.typing import ArrayLike
 
 
 @dataclass
@@ -65,7 +70,7 @@ def new_plotter(window: int):
     return pv.Plotter(off_screen=True, window_size=(window, window))
 
 
-def timed_frames(plotter, frames: int) -> float:
+def timed_frames(plotter: pv.Plotter, frames: int) -> float:
     """Median milliseconds of ``frames`` rendered and finished frames."""
     window = plotter.render_window
     samples = []
@@ -82,9 +87,11 @@ def reflector_pixels(truth: reference.Truth) -> np.ndarray:
     return ndimage.binary_erosion(truth.reflector, iterations=1)
 
 
-def error_against_truth(image, plotter, *, mode: str) -> tuple[dict, reference.Truth]:
+def error_against_truth(
+    image: ArrayLike, plotter: pv.Plotter, *, mode: str
+) -> tuple[dict, reference.Truth]:
     """Metrics of a rendered image over the reflector pixels."""
-    composite, view = vtk_data.camera_matrices(plotter.renderer)
+    composite, view = actor_data.camera_matrices(plotter.renderer)
     height, width = image.shape[:2]
     scene = reference.scene_from_plotter(plotter)
     truth = reference.render_truth(scene, composite, view, width, height, mode=mode)
@@ -184,7 +191,7 @@ def angular_errors(*, method: str, resolution: int, window: int, camera=None) ->
             )
             plotter.camera_position = camera
             images[code] = plotter.screenshot() / 255.0
-            composite, view = vtk_data.camera_matrices(plotter.renderer)
+            composite, view = actor_data.camera_matrices(plotter.renderer)
             truth = reference.render_truth(
                 reference.scene_from_plotter(plotter),
                 composite,

@@ -10,7 +10,7 @@ registers it (:func:`register`), as ``method="readback"``.
 
 from __future__ import annotations
 
-from typing import ClassVar
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk
@@ -21,6 +21,10 @@ from ..methods.base import CaptureJob
 from ..methods.spheremap import SphereMapMethod
 from ..render import vtk_classes as vtk
 from ..render.framebuffers import RenderTarget, saved_framebuffers, virtual_window
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
 
 
 def _texture_from_rgb(texture: vtk.vtkTexture, rgb_bottom_up: np.ndarray) -> None:
@@ -37,7 +41,7 @@ class ReadbackSphereMap(SphereMapMethod):
 
     name: ClassVar[str] = "readback"
 
-    def __init__(self, renderer, actor, options) -> None:
+    def __init__(self, renderer: vtkRenderer, actor: vtkActor, options) -> None:
         super().__init__(renderer, actor, options)
         self.cpu_atlas = vtk.vtkTexture()
         self.cpu_atlas.InterpolateOn()
@@ -52,7 +56,7 @@ class ReadbackSphereMap(SphereMapMethod):
     def map_texture(self):
         return self.cpu_map
 
-    def prepare(self, background) -> None:
+    def prepare(self, background: ArrayLike) -> None:
         """The CPU map exists from its first upload; nothing to allocate."""
 
     def render_views(self, job: CaptureJob, views: list[int]) -> None:

@@ -8,16 +8,22 @@ Each function builds its own off-screen plotter, measures, and closes it.
 from __future__ import annotations
 
 import warnings
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pyvista as pv
 
 from ..diagnostics import ReflectionAccuracyWarning
 from ..geometry import camera_rays, cube, spheremap
-from ..render import vtk_data
+from ..render import actor_data
 from ..truth import ray_mesh
 from ..truth import room as room_truth
 from . import measure, scenes
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+    from vtkmodules.vtkRenderingCore import vtkActor
+
 
 ROOM_HALF = 10.0
 """Half the edge of the measuring room's walls."""
@@ -26,7 +32,7 @@ ROOM_WINDOW = 160
 """Window edge (pixels) of the room measurements."""
 
 
-def add_room_mirror(plotter, **reflection) -> pv.Actor:
+def add_room_mirror(plotter: pv.Plotter, **reflection) -> pv.Actor:
     """The coloured room (:func:`pvenvmap.tools.scenes.add_room`) and a mirror sphere in it.
 
     Parameters
@@ -49,7 +55,13 @@ def add_room_mirror(plotter, **reflection) -> pv.Actor:
 
 
 def room_match(
-    plotter, reflector, image=None, *, palette=scenes.WALL_COLORS, bounds=None, scale=1.0
+    plotter: pv.Plotter,
+    reflector: vtkActor,
+    image: ArrayLike | None = None,
+    *,
+    palette: ArrayLike = scenes.WALL_COLORS,
+    bounds: ArrayLike | None = None,
+    scale=1.0,
 ):
     """Fraction of the mirror's pixels showing the wall geometry predicts, and the prediction.
 
@@ -176,9 +188,9 @@ def seam_errors(seam_fix: bool, resolution: int = 32, *, window: int = 200):
         )
         pl.camera_position = [(1.0, 2.0, 3.5), (0, 0, 0), (0, 0, 1)]
         image = pl.screenshot().reshape(-1, 3) / 255.0
-        composite, view = vtk_data.camera_matrices(pl.renderer)
+        composite, view = actor_data.camera_matrices(pl.renderer)
         origins, dirs = camera_rays.camera_rays(composite, window, window)
-        surface = vtk_data.world_surface(reflector)
+        surface = actor_data.world_surface(reflector)
     finally:
         pl.close()
     hits = ray_mesh.first_hits(

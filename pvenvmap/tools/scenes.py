@@ -64,7 +64,7 @@ def room_bounds(half_size: float = 10.0, center=(0.0, 0.0, 0.0)) -> np.ndarray:
     return np.column_stack([c - half_size, c + half_size]).ravel()
 
 
-def add_demo_scene(plotter, *, method: str = "spheremap") -> object:
+def add_demo_scene(plotter: pv.Plotter, *, method: str = "spheremap") -> object:
     """A mirror sphere among coloured objects on a checker floor.
 
     Returns
@@ -114,7 +114,7 @@ def direction_sky(
 CHART_SCENES = ("far", "near", "concave", "two")
 
 
-def add_chart_scene(plotter, name: str, options: dict) -> list:
+def add_chart_scene(plotter: pv.Plotter, name: str, options: dict) -> list:
     """One of the chart's scenes, unlit so the ray-traced truth applies.
 
     Parameters

@@ -12,13 +12,19 @@ wave's branch, the fine one gives the digits.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
 
 WAVE_PERIODS = 4
 """``K``: periods of the fine code's triangle wave over the full range."""
 
 
-def triangle_wave(x) -> np.ndarray:
+def triangle_wave(x: ArrayLike) -> np.ndarray:
     """``tri(x)``: 0 at even integers, 1 at odd ones, linear between."""
     saw = np.mod(np.asarray(x, float), 2.0)
     return np.where(saw <= 1.0, saw, 2.0 - saw)

@@ -9,8 +9,13 @@ grazing rim of a sphere map.
 from __future__ import annotations
 
 import itertools
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
 
 BAND_EDGES = np.arange(0.0, 181.0, 30.0)
 """Default reflection-angle bands: 0-30, 30-60, ..., 150-180 degrees."""
@@ -19,7 +24,7 @@ WRONG_PIXEL_THRESHOLD = 0.1
 """A pixel is wrong when a channel is off by more than this."""
 
 
-def mean_color_error(rendered, truth) -> float:
+def mean_color_error(rendered: ArrayLike, truth: ArrayLike) -> float:
     """Mean absolute channel error.
 
     Parameters
@@ -29,19 +34,21 @@ def mean_color_error(rendered, truth) -> float:
     return float(np.mean(np.abs(np.asarray(rendered, float) - np.asarray(truth, float))))
 
 
-def psnr(rendered, truth) -> float:
+def psnr(rendered: ArrayLike, truth: ArrayLike) -> float:
     """Peak signal-to-noise ratio in dB (peak 1.0); ``inf`` when identical."""
     mse = float(np.mean((np.asarray(rendered, float) - np.asarray(truth, float)) ** 2))
     return float("inf") if mse == 0.0 else float(10.0 * np.log10(1.0 / mse))
 
 
-def wrong_fraction(rendered, truth, threshold: float = WRONG_PIXEL_THRESHOLD) -> float:
+def wrong_fraction(
+    rendered: ArrayLike, truth: ArrayLike, threshold: float = WRONG_PIXEL_THRESHOLD
+) -> float:
     """Fraction of pixels with any channel off by more than ``threshold``."""
     diff = np.abs(np.asarray(rendered, float) - np.asarray(truth, float)).max(axis=1)
     return float(np.mean(diff > threshold))
 
 
-def decode_direction(colors) -> np.ndarray:
+def decode_direction(colors: ArrayLike) -> np.ndarray:
     """Directions from a direction-encoded colour ``(1 + d) / 2``.
 
     Parameters
@@ -58,7 +65,7 @@ def decode_direction(colors) -> np.ndarray:
     return d / np.where(norm > 0, norm, 1.0)
 
 
-def angular_error_degrees(looked_up, expected) -> np.ndarray:
+def angular_error_degrees(looked_up: ArrayLike, expected: ArrayLike) -> np.ndarray:
     """Angle (degrees) between two sets of directions.
 
     Parameters
@@ -73,7 +80,7 @@ def angular_error_degrees(looked_up, expected) -> np.ndarray:
     return np.degrees(np.arctan2(np.linalg.norm(np.cross(a, b), axis=1), np.sum(a * b, axis=1)))
 
 
-def by_band(values, angles, edges=BAND_EDGES, reducer=np.mean) -> list[float]:
+def by_band(values: ArrayLike, angles: ArrayLike, edges=BAND_EDGES, reducer=np.mean) -> list[float]:
     """Reduce ``values`` within each band of ``angles``.
 
     Parameters
@@ -97,7 +104,9 @@ def by_band(values, angles, edges=BAND_EDGES, reducer=np.mean) -> list[float]:
     return out
 
 
-def summarize(rendered, truth, angles, *, angular=None) -> dict:
+def summarize(
+    rendered: ArrayLike, truth: ArrayLike, angles: ArrayLike, *, angular: ArrayLike | None = None
+) -> dict:
     """All metrics, overall and per band.
 
     Parameters

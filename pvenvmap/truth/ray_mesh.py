@@ -6,10 +6,14 @@ installed; trimesh's own intersector otherwise.  Both give the first hit.
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 import trimesh
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
 
 try:  # pragma: no cover - depends on the optional extra
     import embreex  # noqa: F401
@@ -42,7 +46,7 @@ class Hits(NamedTuple):
     distance: np.ndarray
 
 
-def make_mesh(vertices, faces) -> trimesh.Trimesh:
+def make_mesh(vertices: ArrayLike, faces: ArrayLike) -> trimesh.Trimesh:
     """A trimesh for ray casting (no processing, so indices stay as given).
 
     The mesh is stored centred and scaled to unit size: Embree works in
@@ -59,7 +63,12 @@ def make_mesh(vertices, faces) -> trimesh.Trimesh:
     return mesh
 
 
-def first_hits(mesh: trimesh.Trimesh, origins, directions, vertex_normals=None) -> Hits:
+def first_hits(
+    mesh: trimesh.Trimesh,
+    origins: ArrayLike,
+    directions: ArrayLike,
+    vertex_normals: ArrayLike | None = None,
+) -> Hits:
     """Cast rays at a triangle mesh.
 
     Parameters

@@ -18,6 +18,7 @@ unlit (``lighting=False``), as the tests and the chart do.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 import trimesh
@@ -25,6 +26,11 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from ..geometry import camera_rays, spheremap
 from . import ray_mesh
+
+if TYPE_CHECKING:
+    import pyvista as pv
+    from numpy.typing import ArrayLike
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
 
 
 @dataclass
@@ -66,7 +72,7 @@ class SceneMesh:
         """Centre of the bounds, as the capture uses."""
         return 0.5 * (self.vertices.min(axis=0) + self.vertices.max(axis=0))
 
-    def colors_at(self, triangle, points) -> np.ndarray:
+    def colors_at(self, triangle: ArrayLike, points: ArrayLike) -> np.ndarray:
         """Unlit colour at hit points on given triangles."""
         if self.face_colors is not None:
             return self.face_colors[triangle]
@@ -82,7 +88,7 @@ class SceneMesh:
         return sample(self.texture, uv) * self.color
 
 
-def sample_nearest(image, uv) -> np.ndarray:
+def sample_nearest(image: ArrayLike, uv: ArrayLike) -> np.ndarray:
     """Nearest-texel lookup with clamped edges (row 0 is ``v = 0``)."""
     h, w = image.shape[:2]
     x = np.clip(np.floor(uv[:, 0] * w).astype(int), 0, w - 1)
@@ -90,7 +96,7 @@ def sample_nearest(image, uv) -> np.ndarray:
     return image[y, x]
 
 
-def sample_bilinear(image, uv) -> np.ndarray:
+def sample_bilinear(image: ArrayLike, uv: ArrayLike) -> np.ndarray:
     """Bilinear lookup with clamped edges.
 
     Parameters
@@ -187,7 +193,14 @@ class Truth:
     reflection_eye: np.ndarray
 
 
-def _shade(scene: Scene, origins, directions, mode: str, depth: int, hidden: frozenset):
+def _shade(
+    scene: Scene,
+    origins: ArrayLike,
+    directions: ArrayLike,
+    mode: str,
+    depth: int,
+    hidden: frozenset,
+):
     hits, which, tri = scene.cast(origins, directions, hidden)
     colors = np.repeat(scene.background[None], len(origins), axis=0)
     for index in np.unique(which[which >= 0]):
@@ -211,8 +224,8 @@ def _shade(scene: Scene, origins, directions, mode: str, depth: int, hidden: fro
 
 def render_truth(
     scene: Scene,
-    composite,
-    view,
+    composite: ArrayLike,
+    view: ArrayLike,
     width: int,
     height: int,
     *,
@@ -225,7 +238,7 @@ def render_truth(
     ----------
     scene : Scene
     composite, view : (4, 4) float
-        Camera matrices (:func:`pvenvmap.render.vtk_data.camera_matrices`).
+        Camera matrices (:func:`pvenvmap.render.actor_data.camera_matrices`).
     width, height : int
     mode : {"surface", "centroid"}
     bounces : int, default: 4
@@ -259,8 +272,8 @@ def render_truth(
 # -- from a plotter (the only VTK-facing part) ----------------------------------------
 
 
-def _actor_mesh(actor, reflector: bool) -> SceneMesh:
-    from ..render.vtk_data import CELL_IDS, POINT_IDS, world_surface
+def _actor_mesh(actor: vtkActor, reflector: bool) -> SceneMesh:
+    from ..render.actor_data import CELL_IDS, POINT_IDS, world_surface
 
     surface = world_surface(actor)
     mapper = actor.GetMapper()
@@ -311,7 +324,7 @@ def _actor_mesh(actor, reflector: bool) -> SceneMesh:
     return mesh
 
 
-def scene_from_plotter(plotter, *, renderer=None) -> Scene:
+def scene_from_plotter(plotter: pv.Plotter, *, renderer: vtkRenderer | None = None) -> Scene:
     """Build a :class:`Scene` from a plotter's visible actors.
 
     Reflectors are the actors that have a dynamic reflection.

@@ -8,12 +8,17 @@ an ideal environment map shows) or from the surface point (a true mirror).
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
 from ..geometry import camera_rays, spheremap
 from . import ray_mesh
+
+if TYPE_CHECKING:
+    import pyvista as pv
+    from numpy.typing import ArrayLike
+    from vtkmodules.vtkRenderingCore import vtkActor
 
 
 class RoomPrediction(NamedTuple):
@@ -42,14 +47,23 @@ class RoomPrediction(NamedTuple):
 
 
 def predict(
-    composite, view, width: int, height: int, *, vertices, faces, normals, centroid, bounds
+    composite: ArrayLike,
+    view: ArrayLike,
+    width: int,
+    height: int,
+    *,
+    vertices: ArrayLike,
+    faces: ArrayLike,
+    normals: ArrayLike,
+    centroid: ArrayLike,
+    bounds: ArrayLike,
 ) -> RoomPrediction:
     """Predict the walls a mirror reflector shows.
 
     Parameters
     ----------
     composite, view : (4, 4) float
-        Camera matrices (:func:`pvenvmap.render.vtk_data.camera_matrices`).
+        Camera matrices (:func:`pvenvmap.render.actor_data.camera_matrices`).
     width, height : int
     vertices : (v, 3) float
     faces : (f, 3) int
@@ -87,7 +101,7 @@ def predict(
     return RoomPrediction(hits.hit, wall, wall_surface, reflection_eye, margin)
 
 
-def classify(image, palette) -> np.ndarray:
+def classify(image: ArrayLike, palette: ArrayLike) -> np.ndarray:
     """Index of the nearest palette colour for each pixel.
 
     Parameters
@@ -106,12 +120,12 @@ def classify(image, palette) -> np.ndarray:
 
 
 def match_fraction(
-    image,
-    plotter,
-    reflector,
+    image: ArrayLike,
+    plotter: pv.Plotter,
+    reflector: vtkActor,
     *,
-    bounds,
-    palette,
+    bounds: ArrayLike,
+    palette: ArrayLike,
     face_size: int,
     max_angle: float = 170.0,
 ) -> tuple[float, RoomPrediction]:
@@ -149,11 +163,11 @@ def match_fraction(
     """
     from scipy import ndimage
 
-    from ..render import vtk_data
+    from ..render import actor_data
 
     height, width = image.shape[:2]
-    composite, view = vtk_data.camera_matrices(plotter.renderer)
-    surface = vtk_data.world_surface(reflector)
+    composite, view = actor_data.camera_matrices(plotter.renderer)
+    surface = actor_data.world_surface(reflector)
     centroid = np.array(reflector.GetBounds()).reshape(3, 2).mean(axis=1)
     pred = predict(
         composite,

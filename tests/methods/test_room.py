@@ -13,7 +13,7 @@ import pvenvmap
 from pvenvmap.diagnostics import ReflectionAccuracyWarning
 from pvenvmap.geometry import cube, spheremap
 from pvenvmap.geometry.camera_rays import ray_box_exit
-from pvenvmap.render import vtk_data
+from pvenvmap.render import actor_data
 from pvenvmap.tools import scenes
 from pvenvmap.truth import room as room_truth
 
@@ -130,7 +130,7 @@ def test_capture_faces_show_the_walls_their_directions_predict(room, frame):
     pl.camera_position = ROOM_CAMERAS[1]
     frame(pl)
     reflection = pl.reflections[reflector]
-    eye_to_world = cube.eye_to_world_from_view_matrix(vtk_data.camera_matrices(pl.renderer)[1])
+    eye_to_world = cube.eye_to_world_from_view_matrix(actor_data.camera_matrices(pl.renderer)[1])
     frames = cube.face_frames(eye_to_world)
     centroid = reflection.centroid()
 

@@ -11,7 +11,7 @@ from scipy import ndimage
 
 import pvenvmap  # noqa: F401
 from pvenvmap.diagnostics import ReflectionAccuracyWarning
-from pvenvmap.render import vtk_data
+from pvenvmap.render import actor_data
 from pvenvmap.tools import scenes
 from pvenvmap.truth import metrics, reference
 
@@ -60,7 +60,7 @@ def test_truth_matches_vtk_pixel_for_pixel_except_at_edges(camera):
     unlit_scene(pl)
     pl.camera_position = camera
     image = pl.screenshot() / 255.0
-    composite, view = vtk_data.camera_matrices(pl.renderer)
+    composite, view = actor_data.camera_matrices(pl.renderer)
     truth = reference.render_truth(reference.scene_from_plotter(pl), composite, view, SIZE, SIZE)
     pl.close()
     keep = ~edges_of(truth)
@@ -74,7 +74,7 @@ def test_centroid_and_surface_modes_differ_only_by_parallax():
     scenes.add_room(pl, half_size=10.0)
     pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
     pl.camera_position = [(0, 0, 4), (0, 0, 0), (0, 1, 0)]
-    composite, view = vtk_data.camera_matrices(pl.renderer)
+    composite, view = actor_data.camera_matrices(pl.renderer)
     scene = reference.scene_from_plotter(pl)
     pl.close()
     surface = reference.render_truth(scene, composite, view, SIZE, SIZE, mode="surface")
@@ -93,7 +93,7 @@ def test_concave_reflector_sees_itself_only_in_surface_mode():
     with pytest.warns(ReflectionAccuracyWarning, match="concave"):
         pl.add_mesh(bowl, dynamic_reflection=True)
     pl.camera_position = [(0, -5, 0.5), (0, 0, 0), (0, 0, 1)]
-    composite, view = vtk_data.camera_matrices(pl.renderer)
+    composite, view = actor_data.camera_matrices(pl.renderer)
     scene = reference.scene_from_plotter(pl)
     pl.close()
     surface = reference.render_truth(scene, composite, view, SIZE, SIZE, mode="surface", bounces=1)

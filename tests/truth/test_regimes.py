@@ -9,7 +9,7 @@ import pytest
 import pyvista as pv
 
 from pvenvmap.diagnostics import ReflectionAccuracyWarning
-from pvenvmap.render import vtk_data
+from pvenvmap.render import actor_data
 from pvenvmap.tools import measure, regimes, scenes
 from pvenvmap.tools.scenes import ROOM_CAMERAS
 from pvenvmap.truth import metrics, reference
@@ -130,7 +130,7 @@ def test_truth_scene_of_a_reflective_plotter_marks_reflectors(room):
     pl.close()
     assert sum(m.reflector for m in scene.meshes) == 1
     assert metrics.psnr(np.zeros((2, 3)), np.zeros((2, 3))) == float("inf")
-    assert vtk_data.matrix_to_numpy(reflector.GetMatrix()).shape == (4, 4)
+    assert actor_data.matrix_to_numpy(reflector.GetMatrix()).shape == (4, 4)
 
 
 @pytest.mark.parametrize("method", ["spheremap", "cubemap"])

@@ -1,17 +1,25 @@
-"""Small VTK-to-numpy helpers shared by the reference, the tests and the chart."""
+"""What actors and cameras hold, read into numpy: matrices, surfaces, cell counts."""
 
 from __future__ import annotations
+
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pyvista as pv
 
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+    from vtkmodules.vtkCommonDataModel import vtkDataSet
+    from vtkmodules.vtkCommonMath import vtkMatrix4x4
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer, vtkRenderWindow
 
-def matrix_to_numpy(matrix) -> np.ndarray:
+
+def matrix_to_numpy(matrix: vtkMatrix4x4) -> np.ndarray:
     """(4, 4) float copy of a ``vtkMatrix4x4``."""
     return np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])
 
 
-def eye_to_world(renderer) -> np.ndarray:
+def eye_to_world(renderer: vtkRenderer) -> np.ndarray:
     """(3, 3) rotation from the renderer's camera (eye) frame to the world."""
     from ..geometry.cube import eye_to_world_from_view_matrix
 
@@ -19,7 +27,7 @@ def eye_to_world(renderer) -> np.ndarray:
     return eye_to_world_from_view_matrix(view)
 
 
-def camera_matrices(renderer) -> tuple[np.ndarray, np.ndarray]:
+def camera_matrices(renderer: vtkRenderer) -> tuple[np.ndarray, np.ndarray]:
     """World-to-NDC and world-to-eye matrices of a renderer's camera.
 
     Returns
@@ -33,14 +41,14 @@ def camera_matrices(renderer) -> tuple[np.ndarray, np.ndarray]:
     return matrix_to_numpy(composite), matrix_to_numpy(camera.GetViewTransformMatrix())
 
 
-def touch_cameras(render_window) -> None:
+def touch_cameras(render_window: vtkRenderWindow) -> None:
     """Mark every renderer's camera in ``render_window`` modified."""
     renderers = render_window.GetRenderers()
     for i in range(renderers.GetNumberOfItems()):
         renderers.GetItemAsObject(i).GetActiveCamera().Modified()
 
 
-def mapper_input(actor):
+def mapper_input(actor: vtkActor):
     """The data set ``actor``'s mapper draws, its pipeline brought up to date.
 
     PyVista feeds a mesh with active scalars, or one it smooth-shades,
@@ -57,7 +65,7 @@ def mapper_input(actor):
     return data if data is not None and data.IsA("vtkDataSet") else None
 
 
-def surface_cell_count(data) -> int:
+def surface_cell_count(data: vtkDataSet) -> int:
     """How many of ``data``'s cells are surfaces or solids (dimension >= 2).
 
     Vertices and lines cannot mirror anything.
@@ -91,7 +99,7 @@ POINT_IDS = "pvenvmap_point_ids"
 CELL_IDS = "pvenvmap_cell_ids"
 
 
-def world_surface(actor) -> pv.PolyData:
+def world_surface(actor: vtkActor) -> pv.PolyData:
     """The actor's triangulated surface in world coordinates, with point normals.
 
     The point and cell arrays :data:`POINT_IDS` and :data:`CELL_IDS` give each
@@ -121,7 +129,7 @@ def ray_caster(surface: pv.PolyData):
     locator.BuildLocator()
     reach = 2.0 * float(surface.length or 1.0)
 
-    def cast(origins, directions):
+    def cast(origins: ArrayLike, directions: ArrayLike):
         out = np.zeros(len(origins), dtype=bool)
         t, sub = reference(0.0), reference(0)
         x, pcoords = [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]
