@@ -83,6 +83,7 @@ class SceneChecks:
         self.actor = actor
         self.warned: set[str] = set()
         self.solved: frozenset[str] = frozenset()
+        self.self_seen = 0.0
         self._shape = ShapeCheck()
 
     def check_scene(
@@ -119,16 +120,21 @@ class SceneChecks:
                 "surface seen from inside is not meaningful",
             )
 
-    def check_shape_if_changed(self, data: vtkDataSet) -> None:
+    def check_shape_if_changed(self, data: vtkDataSet, *, warn: bool = True) -> None:
         """Run :meth:`check_shape` if the reflector's shape changed enough to matter."""
         if "concave" in self.warned or data is None or data.GetNumberOfPoints() == 0:
             return
         if self._shape.needs_full_check(data):
-            self.check_shape()
+            self.check_shape(warn=warn)
             self._shape.record(data)
 
-    def check_shape(self) -> None:
-        """Warn if the reflector is concave (it would see itself)."""
+    @property
+    def concave(self) -> bool:
+        """Whether the last shape check found the reflector seeing itself."""
+        return self.self_seen > shape.CONCAVE_FRACTION
+
+    def check_shape(self, *, warn: bool = True) -> None:
+        """Measure how much the reflector sees itself; warn if it is concave (and ``warn``)."""
         surface = actor_data.world_surface(self.actor)
         # Cast about the reflector's own centre: far from the origin, world
         # coordinates leave too few digits for the rays' start offset.
@@ -139,11 +145,17 @@ class SceneChecks:
             closed=surface.n_open_edges == 0,
             cast=actor_data.ray_caster(surface),
         )
-        if seen > shape.CONCAVE_FRACTION:
+        self.self_seen = seen
+        if warn:
+            self.warn_shape()
+
+    def warn_shape(self) -> None:
+        """Warn, once, if the last shape check found the reflector concave."""
+        if self.concave:
             self.warn_once(
                 "concave",
-                f"the reflector is concave ({seen:.0%} of sampled mirror rays hit it again): "
-                "an environment map cannot show its self-reflections",
+                f"the reflector is concave ({self.self_seen:.0%} of sampled mirror rays hit it "
+                "again): an environment map cannot show its self-reflections",
             )
 
     def warn_once(self, cause: str, message: str) -> None:

@@ -19,14 +19,22 @@ class ReflectionOptions:
 
     Parameters
     ----------
-    method : str, default: "spheremap"
-        ``"spheremap"`` (the seed's three stages, looked up per fragment),
-        ``"spheremap_vertex"`` (the seed's per-vertex texgen) or
+    method : str, default: "auto"
+        ``"auto"`` chooses for the reflector and the scene, and chooses again
+        when they change (:mod:`pvenvmap.methods.auto`; the choice and its
+        reason are ``plotter.reflections[actor].method.name`` and ``.reason``):
+        ``"planar"`` for a flat mesh, ``"localized"`` when objects are near or
+        the reflector is concave, the seed's ``"spheremap"`` when everything
+        is far.  By name: ``"spheremap"`` (the seed's three stages, looked up
+        per fragment), ``"spheremap_vertex"`` (the seed's per-vertex texgen),
         ``"cubemap"`` (the six faces looked up per fragment with
         ``reflect()``; view-independent, so turning the camera does not
-        recapture) or ``"pbr_static"`` (the baseline: VTK's own PBR
+        recapture), ``"pbr_static"`` (the baseline: VTK's own PBR
         environment texture, metallic 1, roughness 0, captured once from the
-        centroid and never updated).
+        centroid and never updated), ``"planar"`` (an exact mirror for a flat
+        mesh: the scene rendered from the mirrored camera) or
+        ``"localized"`` (a cube map with distances, searched along each
+        fragment's own ray: near objects in the right place).
     resolution : int or "auto", default: "auto"
         Cube-face edge in pixels.  ``"auto"`` follows the reflector's size on
         screen (half its diameter in pixels, as a power of two from 32 to
@@ -81,7 +89,7 @@ class ReflectionOptions:
     ValueError: dynamic_reflection option 'resolution' must be an int from 8 to 4096 ..., got 3
     """
 
-    method: str = "spheremap"
+    method: str = "auto"
     resolution: int | str = "auto"
     update: str = "auto"
     faces_per_frame: int = 6
@@ -91,7 +99,7 @@ class ReflectionOptions:
     subdivisions: int | str = "auto"
 
     def __post_init__(self) -> None:
-        _check_choice("method", self.method, methods.names())
+        _check_choice("method", self.method, ("auto", *methods.names()))
         _check_choice("update", self.update, UPDATE_POLICIES)
         if self.resolution != "auto":
             _check_int(

@@ -63,8 +63,8 @@ class Reflections:
     >>> actor = pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
     >>> len(pl.reflections)
     1
-    >>> pl.reflections[actor].options.method
-    'spheremap'
+    >>> pl.reflections[actor].options.method, pl.reflections[actor].method.name
+    ('auto', 'localized')
     >>> pl.close()
     """
 

@@ -19,6 +19,7 @@ import numpy as np
 from . import methods
 from .diagnostics import SceneChecks
 from .geometry import sizing
+from .methods import auto
 from .methods.base import CaptureJob, Method
 from .options import ReflectionOptions
 from .render import actor_data
@@ -32,6 +33,7 @@ if TYPE_CHECKING:
 if TYPE_CHECKING:
     from collections.abc import Sequence
 
+    from vtkmodules.vtkCommonDataModel import vtkDataSet
     from vtkmodules.vtkRenderingCore import vtkActor, vtkProp3D, vtkRenderer
 
 
@@ -54,7 +56,8 @@ class DynamicReflection:
     captures : int
         Completed full updates of the map.
     method : pvenvmap.methods.Method
-        What makes and shows the map (``method.name`` is the option's value).
+        What makes and shows the map; ``method.name`` is the option's value,
+        or the one ``method="auto"`` chose (:attr:`reason` says why).
     options : ReflectionOptions
 
     Raises
@@ -72,7 +75,9 @@ class DynamicReflection:
     >>> mirror = pl.add_mesh(pv.Sphere(), dynamic_reflection={"resolution": 64})
     >>> reflection = pl.reflections[mirror]
     >>> reflection.method.name, reflection.captures
-    ('spheremap', 0)
+    ('localized', 0)
+    >>> reflection.reason
+    'an object is 5 reflector radii away: an environment map alone would misplace it'
     >>> _ = pl.screenshot()
     >>> reflection.captures, reflection.face_size
     (1, 64)
@@ -86,17 +91,26 @@ class DynamicReflection:
         # Everything that can refuse the actor runs before anything is made
         # or installed, so that a refused actor is left as it was.
         data = check_reflector(actor)
-        method_class = methods.get(options.method)
-        method_class.check(actor, data, options)
         self.renderer = renderer
         self.actor = actor
         self.options = options
         self.window = renderer.GetRenderWindow()
+        self.checks = SceneChecks(renderer, actor)
+        self._radius_key = None
+        self._radius_value = 0.0
+        self.choice: auto.Choice | None = None
+        self._choice_key = None
+        # The concavity check depends on the reflector's shape alone: done as
+        # it is added (its warning then points at the add_mesh line) and
+        # again whenever its shape changes; "auto" needs its answer first.
+        self.checks.check_shape_if_changed(data, warn=False)
+        method_class = methods.get(self._choose(data))
+        method_class.check(actor, data, options)
         self.method: Method = method_class(renderer, actor, options)
         self.method.install(data)
+        self.checks.solved = self.method.exact_for
         self.captures = 0
         self.proxies = ProxyCache()
-        self.checks = SceneChecks(renderer, actor)
         self._key = None
         self._pending_views: list[int] = []
         self._requested = True
@@ -105,14 +119,51 @@ class DynamicReflection:
         self._drawn_key = None
         self._props_state: tuple = ()
         self._drawn: tuple = ([], (1e-3, 1.0))
-        self._radius_key = None
         self._checked_key = None
         self._others: list[DynamicReflection] = []
-        self._radius_value = 0.0
-        # The concavity check depends on the reflector's shape alone: done as
-        # it is added (its warning then points at the add_mesh line) and
-        # again whenever its shape changes.
-        self.checks.check_shape_if_changed(data)
+        self.checks.warn_shape()
+
+    # -- which method ----------------------------------------------------------------
+    def _choose(self, data: vtkDataSet) -> str:
+        """The method's name: the option's, or under ``"auto"`` the one chosen now."""
+        if self.options.method != auto.AUTO:
+            return self.options.method
+        props = scene_props(self.renderer, exclude=(self.actor,))
+        key = (
+            self.actor.GetMTime(),
+            data.GetMTime(),
+            tuple((id(p), p.GetRedrawMTime(), p.GetVisibility()) for p in props),
+        )
+        if key != self._choice_key or self.choice is None:
+            self._choice_key = key
+            self.choice = auto.choose(
+                self.actor,
+                props=props,
+                nearest_ratio=auto.nearest_ratio(props, self.centroid(), self._radius()),
+                concave=self.checks.concave,
+            )
+        return self.choice.name
+
+    @property
+    def reason(self) -> str:
+        """Why this method draws the reflection (the option, or ``"auto"``'s reason)."""
+        if self.choice is None:
+            return f"method={self.options.method!r} was asked for"
+        return self.choice.reason
+
+    def _switch_method_if_chosen(self, data: vtkDataSet) -> None:
+        name = self._choose(data)
+        if name == self.method.name:
+            return
+        method_class = methods.get(name)
+        method_class.check(self.actor, data, self.options)
+        self.method.release()
+        self.method = method_class(self.renderer, self.actor, self.options)
+        self.method.install(data)
+        self.checks.solved = self.method.exact_for
+        self._pending_views = []
+        self._requested = True
+        self._map_frame = np.eye(3)
 
     # -- what the user can read ---------------------------------------------------
     @property
@@ -156,7 +207,7 @@ class DynamicReflection:
         data = actor_data.mapper_input(self.actor)
         key = (self.actor.GetMTime(), data.GetMTime() if data is not None else None)
         if key != self._radius_key:
-            points = _world_points(self.actor)
+            points = actor_data.world_points(self.actor)
             self._radius_value = (
                 float(np.max(np.linalg.norm(points - self.centroid(), axis=1)))
                 if len(points)
@@ -248,6 +299,7 @@ class DynamicReflection:
             # waits for the mesh to be refilled (its data change recaptures).
             self.face_view(eye_to_world)
             return
+        self._switch_method_if_chosen(data)
         self.method.update_shading(data)
         props = scene_props(self.renderer, exclude=(self.actor,))
         face_size = self.next_face_size()
@@ -319,18 +371,28 @@ class DynamicReflection:
         """
         self.method.prepare(self.renderer.GetBackground())
 
-    def face_view(self, eye_to_world: np.ndarray, *, parallel: bool | None = None) -> None:
+    def face_view(
+        self,
+        eye_to_world: np.ndarray,
+        *,
+        parallel: bool | None = None,
+        eye_position: np.ndarray | None = None,
+    ) -> None:
         """Orient this reflector's lookup to a camera (main or capture).
 
         ``parallel`` defaults to the main camera's projection.
         """
         if parallel is None:
             parallel = bool(self.renderer.GetActiveCamera().GetParallelProjection())
-        self.method.face_view(self._map_frame.T @ eye_to_world, parallel=parallel)
+        if eye_position is None:
+            eye_position = np.asarray(self.renderer.GetActiveCamera().GetPosition(), float)
+        self.method.face_view(
+            self._map_frame.T @ eye_to_world, parallel=parallel, eye_position=eye_position
+        )
 
-    def _before_view(self, eye_to_world: np.ndarray) -> None:
+    def _before_view(self, eye_to_world: np.ndarray, eye_position: np.ndarray) -> None:
         for other in self._others:
-            other.face_view(eye_to_world, parallel=False)
+            other.face_view(eye_to_world, parallel=False, eye_position=eye_position)
 
     def _drawn_and_clip(
         self, props: Sequence[vtkProp3D], centroid: np.ndarray, face_size: int, scale: float
@@ -384,14 +446,3 @@ def check_reflector(actor: Any):
             "(points or lines cannot mirror anything)"
         )
     return data
-
-
-def _world_points(actor: vtkActor) -> np.ndarray:
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-
-    data = actor_data.mapper_input(actor)
-    if data is None or not hasattr(data, "GetPoints") or data.GetPoints() is None:
-        return np.zeros((0, 3))
-    points = vtk_to_numpy(data.GetPoints().GetData()).astype(float)
-    matrix = actor_data.matrix_to_numpy(actor.GetMatrix())
-    return points @ matrix[:3, :3].T + matrix[:3, 3]

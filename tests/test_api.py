@@ -78,7 +78,7 @@ def test_plain_add_mesh_is_untouched(plotter):
 def test_remove_actor_and_close_release_everything():
     pl = pv.Plotter(off_screen=True, window_size=(120, 120))
     pl.add_mesh(pv.Cube(center=(3, 0, 0)), color="red")
-    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection={"method": "spheremap"})
     pl.screenshot()
     reflection = pl.reflections[actor]
     assert set(reflection.images()) == {"atlas", "sphere_map"}

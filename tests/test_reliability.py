@@ -377,7 +377,9 @@ def test_a_deformed_reflector_is_not_rechecked_for_concavity_while_it_stays_conv
     checks = []
     full_check = type(reflection.checks).check_shape
     monkeypatch.setattr(
-        type(reflection.checks), "check_shape", lambda self: checks.append(1) or full_check(self)
+        type(reflection.checks),
+        "check_shape",
+        lambda self, **kw: checks.append(1) or full_check(self, **kw),
     )
     original = mesh.points.copy()
     for step in range(5):  # a breathing sphere: convex throughout

@@ -6,6 +6,7 @@
 ``cubemap``        the six faces looked up per fragment; view-independent
 ``pbr_static``     the baseline: VTK's PBR environment, captured once
 ``planar``         an exact mirror for a flat reflector: the mirrored view
+``localized``      a distance-corrected cube map: near objects in the right place
 ================== ==========================================================
 
 A new method is a :class:`Method` subclass in its own module, registered
@@ -17,7 +18,7 @@ Examples
 >>> methods.get("cubemap").view_dependent
 False
 >>> methods.METHODS
-('spheremap', 'spheremap_vertex', 'cubemap', 'pbr_static', 'planar')
+('spheremap', 'spheremap_vertex', 'cubemap', 'pbr_static', 'planar', 'localized')
 """
 
 from __future__ import annotations
@@ -29,6 +30,7 @@ from . import spheremap_vertex
 from . import cubemap
 from . import pbr_static
 from . import planar
+from . import localized
 
 # isort: on
 from .base import CaptureJob, Method
@@ -47,6 +49,7 @@ __all__ = [
     "Method",
     "cubemap",
     "get",
+    "localized",
     "names",
     "pbr_static",
     "planar",

@@ -52,8 +52,9 @@ class CaptureJob:
     screen_diameter : float
         The reflector's diameter on screen (pixels; ``inf`` from inside).
     before_view : callable or None
-        Called with each capture camera's eye-to-world rotation before it
-        renders (other reflectors in view turn their lookups to it).
+        Called with each capture camera's eye-to-world rotation and world
+        position before it renders (other reflectors in view turn their
+        lookups to it).
     """
 
     props: Sequence[Any]
@@ -64,7 +65,7 @@ class CaptureJob:
     clip: tuple[float, float]
     map_frame: np.ndarray
     screen_diameter: float
-    before_view: Callable[[np.ndarray], None] | None = None
+    before_view: Callable[[np.ndarray, np.ndarray], None] | None = None
 
 
 class Method:
@@ -94,6 +95,10 @@ class Method:
 
     views: ClassVar[int] = 6
     """How many parts a capture has (the unit of time slicing)."""
+
+    parallax: ClassVar[bool] = False
+    """Whether the method follows each reflected ray from the surface point (the true
+    mirror, parallax included) rather than from the capture point (an environment map)."""
 
     flat_only: ClassVar[bool] = False
     """Whether the method draws flat reflectors only (:meth:`check` refuses others)."""
@@ -153,8 +158,11 @@ class Method:
         """Whether a capture at ``face_size`` invalidates the views already made."""
         return False
 
-    def face_view(self, eye_to_map: np.ndarray, *, parallel: bool) -> None:
-        """Orient the lookup for a camera: ``eye_to_map`` takes its eye space to the map's."""
+    def face_view(
+        self, eye_to_map: np.ndarray, *, parallel: bool, eye_position: np.ndarray
+    ) -> None:
+        """Orient the lookup for a camera: ``eye_to_map`` takes its eye space to the map's;
+        ``eye_position`` is where it stands (world)."""
 
     def images(self) -> dict[str, np.ndarray]:
         """What the method's stages hold now, as ``(h, w, 3)`` uint8 images (row 0 at the top)."""

@@ -19,16 +19,12 @@ from .registry import register
 from .shaded import ShadedMethod
 
 if TYPE_CHECKING:
-    from numpy.typing import ArrayLike
-
-    from ..geometry.cube import FaceFrame
-
-
-if TYPE_CHECKING:
     from collections.abc import Sequence
 
+    from numpy.typing import ArrayLike
     from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer, vtkTexture
 
+    from ..geometry.cube import FaceFrame
     from ..options import ReflectionOptions
     from ..render.surface_shader import ShaderVariant
 
@@ -39,11 +35,15 @@ def _vec3_array(name: str, vectors: ArrayLike) -> str:
 
 
 def cube_lookup_glsl(frames: Sequence[FaceFrame] | None = None) -> str:
-    """GLSL function ``pvenvmapCubeMap(vec3 d) -> vec2`` (atlas coordinates).
+    """GLSL functions that look a direction up in the 2x3 atlas.
 
-    Generated from :func:`pvenvmap.geometry.cube.face_frames` so that the shader and
-    the numpy reference (:func:`pvenvmap.geometry.cube.direction_to_atlas`) share one
-    definition of the faces.
+    ``pvenvmapFace(vec3 d) -> int`` (the face ``d`` falls on),
+    ``pvenvmapFaceUV(vec3 d, int face) -> vec2`` and
+    ``pvenvmapCubeMap(vec3 d) -> vec2`` (atlas coordinates), with the face
+    tables ``pvenvmapForward``, ``pvenvmapRight`` and ``pvenvmapUp``.
+    Generated from :func:`pvenvmap.geometry.cube.face_frames` so that the
+    shader and the numpy reference (:func:`pvenvmap.geometry.cube.direction_to_atlas`)
+    share one definition of the faces.
     """
     frames = cube.face_frames() if frames is None else frames
     forwards = np.array([f.forward for f in frames])
@@ -55,17 +55,23 @@ def cube_lookup_glsl(frames: Sequence[FaceFrame] | None = None) -> str:
 {_vec3_array("pvenvmapForward", forwards)}
 {_vec3_array("pvenvmapRight", [f.right for f in frames])}
 {_vec3_array("pvenvmapUp", [f.up for f in frames])}
-vec2 pvenvmapCubeMap(vec3 d)
+int pvenvmapFace(vec3 d)
 {{
   vec3 a = abs(d);
-  int face;
-  if (a.z >= a.x && a.z >= a.y) face = d.z > 0.0 ? {slot[(2, True)]} : {slot[(2, False)]};
-  else if (a.x >= a.y) face = d.x > 0.0 ? {slot[(0, True)]} : {slot[(0, False)]};
-  else face = d.y > 0.0 ? {slot[(1, True)]} : {slot[(1, False)]};
+  if (a.z >= a.x && a.z >= a.y) return d.z > 0.0 ? {slot[(2, True)]} : {slot[(2, False)]};
+  if (a.x >= a.y) return d.x > 0.0 ? {slot[(0, True)]} : {slot[(0, False)]};
+  return d.y > 0.0 ? {slot[(1, True)]} : {slot[(1, False)]};
+}}
+vec2 pvenvmapFaceUV(vec3 d, int face)
+{{
   float depth = dot(d, pvenvmapForward[face]);
   vec2 ab = vec2(dot(d, pvenvmapRight[face]), dot(d, pvenvmapUp[face])) / depth;
   vec2 local = 0.5 + 0.5 * ab / pvenvmapScale;
   return vec2((float(face % 3) + local.x) / 3.0, (float(face / 3) + local.y) / 2.0);
+}}
+vec2 pvenvmapCubeMap(vec3 d)
+{{
+  return pvenvmapFaceUV(d, pvenvmapFace(d));
 }}
 """
 

@@ -108,6 +108,7 @@ class PlanarMethod(ShadedMethod):
     name: ClassVar[str] = "planar"
     view_dependent: ClassVar[bool] = True
     views: ClassVar[int] = 1
+    parallax: ClassVar[bool] = True
     flat_only: ClassVar[bool] = True
     exact_for: ClassVar[frozenset[str]] = frozenset({"near"})
 
@@ -174,7 +175,7 @@ class PlanarMethod(ShadedMethod):
         super().install(data)
         # VTK declares a custom uniform only once it has a value: set it
         # before the first draw compiles the shader.
-        self.face_view(np.eye(3), parallel=False)
+        self.face_view(np.eye(3), parallel=False, eye_position=np.zeros(3))
 
     # -- per frame -------------------------------------------------------------------
     def view_key(self, renderer: vtkRenderer, eye_to_world: np.ndarray) -> bytes:
@@ -258,7 +259,8 @@ class PlanarMethod(ShadedMethod):
         self.target.ensure_size(*size)
         if job.before_view is not None:
             eye_to_world = np.linalg.inv(matrix_to_numpy(camera.GetViewTransformMatrix()))[:3, :3]
-            job.before_view(reflect[:3, :3] @ eye_to_world)
+            position = reflect @ np.r_[self.renderer.GetActiveCamera().GetPosition(), 1.0]
+            job.before_view(reflect[:3, :3] @ eye_to_world, position[:3])
         with (
             saved_framebuffers(self.window),
             virtual_window(self.window, *size) as virtual,
@@ -272,8 +274,10 @@ class PlanarMethod(ShadedMethod):
     def finish(self, job: CaptureJob) -> None:
         """The mirrored view is the map: nothing more to do."""
 
-    def face_view(self, eye_to_map: np.ndarray, *, parallel: bool) -> None:
-        super().face_view(eye_to_map, parallel=parallel)
+    def face_view(
+        self, eye_to_map: np.ndarray, *, parallel: bool, eye_position: np.ndarray
+    ) -> None:
+        super().face_view(eye_to_map, parallel=parallel, eye_position=eye_position)
         placed = matrix_to_numpy(self.actor.GetMatrix())
         to_texture = self._world_to_texture @ placed
         shader_property = self.actor.GetShaderProperty()

@@ -86,7 +86,9 @@ class ShadedMethod(Method):
             surface_shader.install(self.actor, code)
             self._variant, self._code = variant, code
 
-    def face_view(self, eye_to_map: np.ndarray, *, parallel: bool) -> None:
+    def face_view(
+        self, eye_to_map: np.ndarray, *, parallel: bool, eye_position: np.ndarray
+    ) -> None:
         self._set_uniforms(eye_to_map, scale=self.lookup_scale, parallel=parallel)
 
     def _set_uniforms(self, eye_to_map: np.ndarray, *, scale: float, parallel: bool) -> None:

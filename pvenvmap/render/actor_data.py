@@ -139,3 +139,15 @@ def ray_caster(surface: pv.PolyData):
         return out
 
     return cast
+
+
+def world_points(actor: vtkActor) -> np.ndarray:
+    """``(n, 3)`` world coordinates of the points ``actor`` draws (its transform applied)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    data = mapper_input(actor)
+    if data is None or not hasattr(data, "GetPoints") or data.GetPoints() is None:
+        return np.zeros((0, 3))
+    points = vtk_to_numpy(data.GetPoints().GetData()).astype(float)
+    matrix = matrix_to_numpy(actor.GetMatrix())
+    return points @ matrix[:3, :3].T + matrix[:3, 3]

@@ -166,8 +166,8 @@ class CubeCapture:
             Which faces to render (default all six).
         before_face : callable, optional
             Called with each face's eye-to-world rotation (columns right, up,
-            back) before it renders, so that other reflectors in view can
-            orient their own lookups to the face camera.
+            back) and the capture position before it renders, so that other
+            reflectors in view can orient their own lookups to the face camera.
         """
         self._sync(props, lights, background)
         width, height = cube.ATLAS_COLUMNS * face_size, cube.ATLAS_ROWS * face_size
@@ -185,7 +185,7 @@ class CubeCapture:
                     i, frame, centroid, angle, clip, origin=(column * face_size, row * face_size)
                 )
                 if before_face is not None:
-                    before_face(np.column_stack([frame.right, frame.up, -frame.forward]))
+                    before_face(np.column_stack([frame.right, frame.up, -frame.forward]), centroid)
                 ren.Render()
                 self.faces_rendered += 1
 

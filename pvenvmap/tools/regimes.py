@@ -66,15 +66,24 @@ def room_match(
     """Fraction of the mirror's pixels showing the wall geometry predicts, and the prediction.
 
     ``image`` defaults to a fresh render; ``bounds`` to the room's walls
-    times ``scale`` (:func:`pvenvmap.truth.room.match_fraction`).
+    times ``scale``.  A method that follows rays from the surface (``parallax``)
+    is judged against the true mirror, the others against the ideal map
+    (:func:`pvenvmap.truth.room.match_fraction`).
     """
     if image is None:
         plotter.render()
         image = plotter.screenshot()
     if bounds is None:
         bounds = scenes.room_bounds(ROOM_HALF) * scale
+    method = plotter.reflections[reflector].method
     return room_truth.match_fraction(
-        image, plotter, reflector, bounds=bounds, palette=palette, face_size=128
+        image,
+        plotter,
+        reflector,
+        bounds=bounds,
+        palette=palette,
+        face_size=128,
+        from_surface=method.parallax,
     )
 
 
@@ -165,7 +174,9 @@ def non_uniform_fraction(method: str = "spheremap") -> float:
     return fraction
 
 
-def seam_errors(seam_fix: bool, resolution: int = 32, *, window: int = 200):
+def seam_errors(
+    seam_fix: bool, resolution: int = 32, *, window: int = 200, method: str = "spheremap"
+):
     """Colour errors next to cube-face borders and well inside the faces.
 
     A mirror sphere in a direction-coloured sky (:func:`pvenvmap.tools.scenes.direction_sky`):
@@ -184,7 +195,11 @@ def seam_errors(seam_fix: bool, resolution: int = 32, *, window: int = 200):
         pl.add_mesh(scenes.direction_sky(), scalars="rgb", rgb=True, lighting=False)
         reflector = pl.add_mesh(
             pv.Sphere(radius=1.0, theta_resolution=120, phi_resolution=120),
-            dynamic_reflection={"resolution": resolution, "seam_fix": seam_fix},
+            dynamic_reflection={
+                "resolution": resolution,
+                "seam_fix": seam_fix,
+                "method": method,
+            },
         )
         pl.camera_position = [(1.0, 2.0, 3.5), (0, 0, 0), (0, 0, 1)]
         image = pl.screenshot().reshape(-1, 3) / 255.0

@@ -128,6 +128,7 @@ def match_fraction(
     palette: ArrayLike,
     face_size: int,
     max_angle: float = 170.0,
+    from_surface: bool = False,
 ) -> tuple[float, RoomPrediction]:
     """Fraction of a rendered mirror's pixels that show the wall :func:`predict` expects.
 
@@ -150,6 +151,9 @@ def match_fraction(
         The capture resolution (the filter margin is in its texels).
     max_angle : float, default: 170.0
         Degrees from the view axis beyond which pixels are not judged.
+    from_surface : bool, default: False
+        Judge against the true mirror (each ray followed from the surface
+        point) rather than the ideal environment map (from the centroid).
 
     Returns
     -------
@@ -186,4 +190,5 @@ def match_fraction(
     considered = inner & (pred.edge_margin > 1.5 * texel) & (theta < max_angle)
     shown = classify(image, palette)
     assert considered.sum() > 500, "too few reflector pixels to judge"
-    return float(np.mean(shown[considered] == pred.wall[considered])), pred
+    expected = pred.wall_from_surface if from_surface else pred.wall
+    return float(np.mean(shown[considered] == expected[considered])), pred

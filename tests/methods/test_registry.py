@@ -82,6 +82,7 @@ def test_methods_are_named_and_unknown_names_are_refused():
         "cubemap",
         "pbr_static",
         "planar",
+        "localized",
     )
     assert "planar" not in methods.ENVIRONMENT_METHODS
     for name in pvenvmap.METHODS:
@@ -117,4 +118,4 @@ def test_the_shared_reflection_asks_its_method_not_which_it_is(make_plotter):
         assert reflection.method.name == name
         assert reflection.view_dependent is methods.get(name).view_dependent
     views = [methods.get(n).view_dependent for n in pvenvmap.METHODS]
-    assert views == [True, True, False, False, True]
+    assert views == [True, True, False, False, True, False]

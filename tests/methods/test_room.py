@@ -126,7 +126,7 @@ def test_non_sphere_reflectors(make_mesh, tmp_path, room):
 
 def test_capture_faces_show_the_walls_their_directions_predict(room, frame):
     """Stage 1 and 2 on their own: every atlas and sphere-map texel."""
-    pl, reflector = room(resolution=64)
+    pl, reflector = room(resolution=64, method="spheremap")
     pl.camera_position = ROOM_CAMERAS[1]
     frame(pl)
     reflection = pl.reflections[reflector]

@@ -9,7 +9,7 @@ from pvenvmap.tools import scenes
 
 def test_disc_program_draws_what_vtks_polydata_shader_draws(room, frame):
     """The disc pass's minimal program changes the cost, not one pixel."""
-    pl, reflector = room(resolution=64)
+    pl, reflector = room(resolution=64, method="spheremap")
     pl.camera_position = scenes.ROOM_CAMERAS[1]
     frame(pl)
     remap = pl.reflections[reflector].method.remap

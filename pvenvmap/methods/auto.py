@@ -1,0 +1,107 @@
+"""``method="auto"``: the cheapest method that is right for this reflector in this scene.
+
+The rule, from the speed/accuracy chart measured against the true mirror
+(docs/accuracy.md, "Choosing a method"):
+
+1. a flat reflector gets ``planar``: exact, one render of the scene;
+2. a reflector with objects within :data:`FAR_RATIO` of its radius, or a
+   concave one, gets ``localized``: an environment map alone misplaces what
+   is near by the parallax between the capture point and the surface;
+3. otherwise (everything far: parallax under about a face texel) the seed's
+   ``spheremap``, the cheapest of the environment maps on the chart's front.
+
+:class:`~pvenvmap.DynamicReflection` decides again when the reflector's
+shape or the scene around it changes.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, NamedTuple
+
+import numpy as np
+
+from ..geometry import mirror, shape
+from ..render.actor_data import world_points
+
+if TYPE_CHECKING:
+    from collections.abc import Sequence
+
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkProp3D
+
+AUTO = "auto"
+"""The ``method=`` value that asks for a choice."""
+
+FAR_RATIO = 64.0
+"""Objects farther than this many reflector radii show with a parallax under
+about one texel of 128-px faces (``1 / FAR_RATIO`` radians)."""
+
+
+class Choice(NamedTuple):
+    """A method chosen for a reflector, and why."""
+
+    name: str
+    reason: str
+
+
+def is_flat(points: np.ndarray) -> bool:
+    """Whether world points lie on one plane (:data:`pvenvmap.geometry.mirror.FLAT_TOLERANCE`)."""
+    if len(points) < 3:
+        return False
+    try:
+        return mirror.fit_plane(points)[2] <= mirror.FLAT_TOLERANCE
+    except ValueError:
+        return False
+
+
+def choose(
+    actor: vtkActor,
+    *,
+    props: Sequence[vtkProp3D],
+    nearest_ratio: float,
+    concave: bool,
+) -> Choice:
+    """The method for ``actor``.
+
+    Parameters
+    ----------
+    actor : vtkActor
+        The reflector.
+    props : sequence of vtkProp3D
+        The rest of the scene.
+    nearest_ratio : float
+        The nearest object's distance from the reflector's centre, in
+        reflector radii (``inf`` when there is none).
+    concave : bool
+        Whether the reflector sees itself.
+
+    Returns
+    -------
+    Choice
+    """
+    points = world_points(actor)
+    if is_flat(points):
+        return Choice("planar", "the reflector is flat: a planar mirror is exact")
+    if concave:
+        return Choice(
+            "localized",
+            "the reflector is concave: the distance-corrected map follows each ray",
+        )
+    if nearest_ratio < FAR_RATIO:
+        return Choice(
+            "localized",
+            f"an object is {nearest_ratio:.3g} reflector radii away: an environment map "
+            "alone would misplace it",
+        )
+    return Choice(
+        "spheremap",
+        f"everything is at least {FAR_RATIO:g} reflector radii away (parallax under a "
+        "texel): the seed's sphere map",
+    )
+
+
+def nearest_ratio(props: Sequence[vtkProp3D], centroid: np.ndarray, radius: float) -> float:
+    """The nearest prop's bounding-box distance from ``centroid``, in units of ``radius``."""
+    if radius <= 0:
+        return np.inf
+    distances = [shape.bounds_distance(centroid, p.GetBounds()) for p in props]
+    return float(min(distances, default=np.inf)) / radius
