@@ -73,6 +73,46 @@ vec2 pvenvmapCubeMap(vec3 d)
 {{
   return pvenvmapFaceUV(d, pvenvmapFace(d));
 }}
+{_unrolled_lookup(frames, slot)}"""
+
+
+def _unrolled_lookup(frames: Sequence[FaceFrame], slot: dict) -> str:
+    """``pvenvmapFaceDepthUV(vec3 d, out vec2 uv) -> float``: the depth of ``d`` along its
+    face's axis and its atlas coordinates, with each face's vectors written out as
+    constants (no indexed arrays: llvmpipe runs a search loop over this several
+    times faster)."""
+
+    def vec(v):
+        return "vec3({:.1f}, {:.1f}, {:.1f})".format(*v)
+
+    def branch(i):
+        f = frames[i]
+        column, row = i % 3, i // 3
+        return (
+            f"{{ float depth = dot(d, {vec(f.forward)});"
+            f" vec2 local = 0.5 + 0.5 * vec2(dot(d, {vec(f.right)}), dot(d, {vec(f.up)}))"
+            f" / (depth * pvenvmapScale);"
+            f" uv = vec2(({column}.0 + local.x) / 3.0, ({row}.0 + local.y) / 2.0);"
+            f" return depth; }}"
+        )
+
+    return f"""
+float pvenvmapFaceDepthUV(vec3 d, out vec2 uv)
+{{
+  vec3 a = abs(d);
+  if (a.z >= a.x && a.z >= a.y)
+  {{
+    if (d.z > 0.0) {branch(slot[(2, True)])}
+    {branch(slot[(2, False)])}
+  }}
+  if (a.x >= a.y)
+  {{
+    if (d.x > 0.0) {branch(slot[(0, True)])}
+    {branch(slot[(0, False)])}
+  }}
+  if (d.y > 0.0) {branch(slot[(1, True)])}
+  {branch(slot[(1, False)])}
+}}
 """
 
 

@@ -43,10 +43,10 @@ if TYPE_CHECKING:
 
 DISTANCE_TEXTURE = "pvenvmapDistance"
 
-LINEAR_STEPS = 32
+LINEAR_STEPS = 12
 """Linear search steps along each reflected ray."""
 
-SECANT_STEPS = 6
+SECANT_STEPS = 5
 """Secant refinements of a crossing."""
 
 HIT_TOLERANCE = 0.04
@@ -58,11 +58,10 @@ _SEARCH_GLSL = f"""
 float pvenvmapGap(sampler2D distances, vec3 x, out vec2 uv)
 {{
   // how far x lies beyond the captured surface along its face's axis (< 0: in front)
-  int face = pvenvmapFace(x);
-  uv = pvenvmapFaceUV(x, face);
+  float depth = pvenvmapFaceDepthUV(x, uv);
   float stored = pvenvmapDecodeDepth(texture(distances, uv).rgb);
   if (stored >= 0.99999) return -1e30;  // nothing captured there: the background
-  return dot(x, pvenvmapForward[face]) - stored * pvenvmapFar;
+  return depth - stored * pvenvmapFar;
 }}
 vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, vec3 origin, vec3 r)
 {{
@@ -182,7 +181,7 @@ class LocalizedMethod(CubeMapMethod):
         uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
         uniforms.SetUniform3f("pvenvmapEyeOrigin", [float(v) for v in eye_origin])
         uniforms.SetUniformf("pvenvmapFar", self._far)
-        # Half the linear steps fall within about two reflector radii.
+        # Half the linear steps fall within two reflector radii of the surface.
         uniforms.SetUniformf("pvenvmapSearch", 2.0 * self._radius)
         uniforms.SetUniformf("pvenvmapBias", 1e-3 * self._radius)
 

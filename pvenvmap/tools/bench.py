@@ -39,7 +39,6 @@ from .measure import new_plotter
 
 if TYPE_CHECKING:
     import pyvista as pv
-    from numpy.typing import ArrayLike
 
 
 def environment(pl: pv.Plotter, *, triangles: int = 250_000, seed: int = 0) -> None:
@@ -100,11 +99,12 @@ def frame_ratios(
     from .readback import register
 
     register()
-    live = {"update": "always", "resolution": face}
+    # The seed's method: these ratios have been tracked since it was the only one.
+    live = {"update": "always", "resolution": face, "method": "spheremap"}
     variants = {
         "plain": (None, 1),
         "live": (live, 1),
-        "idle": ({"update": "auto", "resolution": face}, 1),
+        "idle": ({"update": "auto", "resolution": face, "method": "spheremap"}, 1),
         "readback": ({**live, "method": "readback"}, 1),
         "live_x2": (live, 2),
         "live_x4": (live, 4),
@@ -183,6 +183,87 @@ def _frame_ratio_values(samples: dict) -> dict:
 
 
 @quiet_accuracy_warnings()
+def method_ratios(
+    *, window=(640, 480), face: int = 256, triangles: int = 250_000, repeats: int = 15
+) -> dict:
+    """What the true-mirror methods cost beside what they replace, interleaved.
+
+    - ``localized_update_over_cubemap``: what an update adds to a frame
+      (capture, distance pass) for the distance-corrected cube map, over the
+      same for the plain cube map;
+    - ``localized_idle_over_cubemap_idle``: a frame with no update: the
+      search along each fragment's ray against the plain lookup;
+    - ``planar_update_over_one_render``: a planar mirror's live update (a
+      floor under the same scene) over one bare render of the scene from its
+      mirrored camera at its size.
+    """
+    import pyvista as pv
+
+    def plotter(options, *, floor: bool):
+        pl = new_plotter(1)
+        pl.window_size = list(window)
+        environment(pl, triangles=triangles)
+        mesh = pv.Plane(center=(0, 0, -1.3), i_size=12, j_size=12)
+        if floor:
+            if options is None:
+                pl.add_mesh(mesh)
+            else:
+                pl.add_mesh(mesh, dynamic_reflection=options)
+        else:
+            _reflector(pl, options)
+        pl.screenshot()
+        return pl
+
+    always = {"update": "always", "resolution": face}
+    plotters = {
+        "plain": plotter(None, floor=False),
+        "cubemap": plotter({**always, "method": "cubemap"}, floor=False),
+        "localized": plotter({**always, "method": "localized"}, floor=False),
+        "cubemap_idle": plotter({"method": "cubemap", "resolution": face}, floor=False),
+        "localized_idle": plotter({"method": "localized", "resolution": face}, floor=False),
+        "plain_floor": plotter(None, floor=True),
+        "planar": plotter({"update": "always", "method": "planar"}, floor=True),
+    }
+    times = {name: [] for name in [*plotters, "mirror_render"]}
+    try:
+        for _ in range(repeats):
+            for name, pl in plotters.items():
+                _frame(pl)
+                times[name].append(_frame(pl))
+            times["mirror_render"].append(_bare_mirror_render(plotters["planar"]))
+    finally:
+        for pl in plotters.values():
+            pl.close()
+    t = {name: np.asarray(v) for name, v in times.items()}
+    per_round = {
+        "localized_update_over_cubemap": (t["localized"] - t["localized_idle"])
+        / (t["cubemap"] - t["cubemap_idle"]),
+        "localized_idle_over_cubemap_idle": t["localized_idle"] / t["cubemap_idle"],
+        "planar_update_over_one_render": (t["planar"] - t["plain_floor"]) / t["mirror_render"],
+    }
+    return {
+        "ms": _medians_ms(times),
+        **{name: float(np.median(v)) for name, v in per_round.items()},
+    }
+
+
+def _bare_mirror_render(pl: pv.Plotter) -> float:
+    """The planar mirror's own render of the scene, alone, as its last update left it."""
+    from ..render.framebuffers import saved_framebuffers, virtual_window
+
+    method = next(iter(pl.reflections)).method
+    window = pl.render_window
+    window.MakeCurrent()
+    size = method.target.size
+    start = time.perf_counter()
+    with saved_framebuffers(window), virtual_window(window, *size):
+        method.target.bind_for_drawing()
+        method.view_renderer.Render()
+    window.WaitForCompletion()
+    return time.perf_counter() - start
+
+
+@quiet_accuracy_warnings()
 def proxy_ratios(
     *, face: int = 128, heavy: int = 5_000_000, light: int = 50_000, repeats: int = 5
 ) -> dict:
@@ -196,7 +277,7 @@ def proxy_ratios(
 
     from .measure import error_against_truth
 
-    def build(triangles: ArrayLike, decimate):
+    def build(triangles: int, decimate: bool):
         pl = new_plotter(256)
         res = max(int(math.sqrt(triangles / 2)), 8)
         pl.add_mesh(
@@ -294,6 +375,8 @@ def cold_start(*, repeats: int = 5) -> dict:
 
 TARGETS = {
     "update_over_six_faces": 1.1,
+    "localized_update_over_cubemap": 1.3,
+    "planar_update_over_one_render": 1.2,
     "idle_over_plain": 1.05,
     "heavy_over_light": 2.0,
     "proxy_psnr_loss_db": 1.0,
@@ -333,14 +416,22 @@ def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
     """Run everything, print a table, write bench.json and bench.png."""
     if quick:
         frames = frame_ratios(window=window, face=64, triangles=20_000, repeats=4)
+        mirrors = method_ratios(window=window, face=64, triangles=20_000, repeats=3)
         proxies = proxy_ratios(face=64, heavy=400_000, light=20_000, repeats=3)
         start = cold_start(repeats=1)
     else:
         frames = frame_ratios(window=window)
+        mirrors = method_ratios(window=window)
         proxies = proxy_ratios()
         start = cold_start(repeats=15)
-    results = {**frames, **{k: v for k, v in proxies.items() if k != "ms"}, **start}
+    results = {
+        **frames,
+        **{k: v for k, v in mirrors.items() if k != "ms"},
+        **{k: v for k, v in proxies.items() if k != "ms"},
+        **start,
+    }
     results["proxy_ms"] = proxies["ms"]
+    results["method_ms"] = mirrors["ms"]
     out = Path(output_dir)
     out.mkdir(parents=True, exist_ok=True)
     with open(out / "bench.json", "w") as f:
@@ -354,6 +445,9 @@ def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
         "readback_over_gpu",
         "reflectors_2_over_1",
         "reflectors_4_over_1",
+        "localized_update_over_cubemap",
+        "localized_idle_over_cubemap_idle",
+        "planar_update_over_one_render",
         "heavy_over_light",
         "heavy_full_over_light",
         "proxy_psnr_loss_db",
