@@ -160,6 +160,7 @@ class DynamicReflection:
         self.method.release()
         self.method = method_class(self.renderer, self.actor, self.options)
         self.method.install(data)
+        self.method.prepare(self.renderer.GetBackground())  # drawn this very frame
         self.checks.solved = self.method.exact_for
         self._pending_views = []
         self._requested = True
@@ -360,6 +361,7 @@ class DynamicReflection:
             clip=clip,
             map_frame=self._pending_frame,
             screen_diameter=self.screen_diameter(),
+            concave=self.checks.concave,
             before_view=self._before_view if self._others else None,
         )
 

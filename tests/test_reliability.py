@@ -372,7 +372,7 @@ def test_a_deformed_reflector_is_not_rechecked_for_concavity_while_it_stays_conv
 ):
     pl = _environment_plotter()
     mesh = pv.Sphere()
-    actor = pl.add_mesh(mesh, dynamic_reflection=True)
+    actor = pl.add_mesh(mesh, dynamic_reflection={"method": "spheremap"})
     reflection = pl.reflections[actor]
     checks = []
     full_check = type(reflection.checks).check_shape

@@ -51,6 +51,8 @@ class CaptureJob:
         view-dependent method, the identity otherwise.
     screen_diameter : float
         The reflector's diameter on screen (pixels; ``inf`` from inside).
+    concave : bool
+        Whether the reflector sees itself (its shape check's verdict).
     before_view : callable or None
         Called with each capture camera's eye-to-world rotation and world
         position before it renders (other reflectors in view turn their
@@ -65,6 +67,7 @@ class CaptureJob:
     clip: tuple[float, float]
     map_frame: np.ndarray
     screen_diameter: float
+    concave: bool = False
     before_view: Callable[[np.ndarray, np.ndarray], None] | None = None
 
 

@@ -28,8 +28,11 @@ from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
+from ..geometry.sizing import clipping_range
 from ..render import surface_shader
+from ..render.cube_capture import CubeCapture
 from ..render.distance_pass import DECODE_GLSL, DistancePass
+from ..render.framebuffers import RenderTarget, saved_framebuffers
 from .base import CaptureJob
 from .cubemap import CubeMapMethod, cube_lookup_glsl
 from .registry import register
@@ -42,6 +45,17 @@ if TYPE_CHECKING:
     from ..render.surface_shader import ShaderVariant
 
 DISTANCE_TEXTURE = "pvenvmapDistance"
+SELF_TEXTURE = "pvenvmapSelfTexture"
+SELF_DISTANCE_TEXTURE = "pvenvmapSelfDistance"
+_UNIFORMS = (
+    "pvenvmapEyeOrigin",
+    "pvenvmapFar",
+    "pvenvmapSearch",
+    "pvenvmapBias",
+    "pvenvmapSelfLayer",
+    "pvenvmapSelfFar",
+    "pvenvmapWriteNormal",
+)
 
 LINEAR_STEPS = 12
 """Linear search steps along each reflected ray."""
@@ -49,45 +63,87 @@ LINEAR_STEPS = 12
 SECANT_STEPS = 5
 """Secant refinements of a crossing."""
 
+BOUNCES = 4
+"""Reflections followed off the reflector's own surface (then black, as the truth does)."""
+
 HIT_TOLERANCE = 0.04
 """A refined crossing is a hit when its gap is under this fraction of its depth
 (a depth discontinuity leaves a large gap: the hit is hidden from the centre)."""
 
 # The samplers are parameters: VTK declares them after //VTK::Light::Dec.
 _SEARCH_GLSL = f"""
-float pvenvmapGap(sampler2D distances, vec3 x, out vec2 uv)
+float pvenvmapGap(sampler2D distances, float far, vec3 x, out vec2 uv)
 {{
   // how far x lies beyond the captured surface along its face's axis (< 0: in front)
   float depth = pvenvmapFaceDepthUV(x, uv);
   float stored = pvenvmapDecodeDepth(texture(distances, uv).rgb);
   if (stored >= 0.99999) return -1e30;  // nothing captured there: the background
-  return depth - stored * pvenvmapFar;
+  return depth - stored * far;
 }}
-vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, vec3 origin, vec3 r)
+float pvenvmapRefine(sampler2D distances, float far, vec3 origin, vec3 r, float lo, float hi,
+                     float gapLo, float gapHi, out float gapMid, out float beyond)
+{{
+  // secant steps between a point in front of a layer and one behind it
+  vec2 uv;
+  float mid = hi;
+  gapMid = gapHi;
+  for (int k = 0; k < {SECANT_STEPS}; ++k)
+  {{
+    mid = lo + (hi - lo) * gapLo / (gapLo - gapHi);
+    gapMid = pvenvmapGap(distances, far, origin + mid * r, uv);
+    if (gapMid < 0.0) {{ lo = mid; gapLo = gapMid; }}
+    else {{ hi = mid; gapHi = gapMid; }}
+  }}
+  beyond = hi;
+  return mid;
+}}
+vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours,
+                   sampler2D selfDistances, vec3 origin, vec3 r, bool withSelf,
+                   out bool selfHit, out vec3 hitPoint, out vec3 hitNormal)
 {{
   vec2 uv;
+  selfHit = false;
   float previousT = 0.0;
-  float previousGap = pvenvmapGap(distances, origin, uv);
+  float previousGap = pvenvmapGap(distances, pvenvmapFar, origin, uv);
+  // The reflector's own surface, captured as a second layer (its positions
+  // and normals) when it is concave.  A ray that starts behind that layer
+  // (the outside of a bowl, seen from its centre) only meets it once it has
+  // come out in front.
+  float previousSelf = withSelf ? pvenvmapGap(selfDistances, pvenvmapSelfFar, origin, uv) : -1e30;
+  bool selfArmed = previousSelf < 0.0;
   if (previousGap < 0.0)
   {{
     for (int i = 1; i <= {LINEAR_STEPS}; ++i)
     {{
       float s = 0.995 * float(i) / {float(LINEAR_STEPS)};
       float t = pvenvmapSearch * s / (1.0 - s);
-      float gap = pvenvmapGap(distances, origin + t * r, uv);
+      float gap = pvenvmapGap(distances, pvenvmapFar, origin + t * r, uv);
+      if (withSelf)
+      {{
+        float self = pvenvmapGap(selfDistances, pvenvmapSelfFar, origin + t * r, uv);
+        if (selfArmed && self >= 0.0)
+        {{
+          float selfMid, selfBeyond;
+          float at = pvenvmapRefine(selfDistances, pvenvmapSelfFar, origin, r, previousT, t,
+                                    previousSelf, self, selfMid, selfBeyond);
+          vec3 hit = origin + at * r;
+          if (abs(selfMid) <= {HIT_TOLERANCE} * length(hit))
+          {{
+            selfHit = true;
+            hitPoint = hit;
+            hitNormal = normalize(texture(selfColours, pvenvmapCubeMap(hit)).rgb * 2.0 - 1.0);
+            return vec3(0.0);
+          }}
+        }}
+        selfArmed = selfArmed || self < 0.0;
+        previousSelf = self;
+      }}
       if (gap >= 0.0)
       {{
-        float lo = previousT, hi = t, gapLo = previousGap, gapHi = gap;
-        float mid = t;
-        float gapMid = gap;
-        for (int k = 0; k < {SECANT_STEPS}; ++k)
-        {{
-          mid = lo + (hi - lo) * gapLo / (gapLo - gapHi);
-          gapMid = pvenvmapGap(distances, origin + mid * r, uv);
-          if (gapMid < 0.0) {{ lo = mid; gapLo = gapMid; }}
-          else {{ hi = mid; gapHi = gapMid; }}
-        }}
-        vec3 hit = origin + mid * r;
+        float gapMid, beyond;
+        float at = pvenvmapRefine(distances, pvenvmapFar, origin, r, previousT, t,
+                                  previousGap, gap, gapMid, beyond);
+        vec3 hit = origin + at * r;
         if (abs(gapMid) <= {HIT_TOLERANCE} * length(hit))
         {{
           return texture(colours, pvenvmapCubeMap(hit)).rgb;
@@ -95,13 +151,30 @@ vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, vec3 origin, vec3
         // A depth discontinuity: the ray passed behind a surface the capture
         // point sees, and what it hits is hidden from there.  The hidden side
         // most likely belongs to that occluder: show its colour.
-        return texture(colours, pvenvmapCubeMap(origin + hi * r)).rgb;
+        return texture(colours, pvenvmapCubeMap(origin + beyond * r)).rgb;
       }}
       previousT = t;
       previousGap = gap;
     }}
   }}
   return texture(colours, pvenvmapCubeMap(r)).rgb;
+}}
+vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfColours,
+                       sampler2D selfDistances, vec3 origin, vec3 r)
+{{
+  bool selfHit;
+  vec3 hit, n;
+  bool withSelf = pvenvmapSelfLayer == 1;
+  for (int bounce = 0; bounce < {BOUNCES}; ++bounce)
+  {{
+    vec3 colour = pvenvmapTrace(colours, distances, selfColours, selfDistances, origin, r,
+                                withSelf, selfHit, hit, n);
+    if (!selfHit) return colour;
+    // The ray met the reflector itself: bounce off the normal the layer holds.
+    r = reflect(r, n);
+    origin = hit + pvenvmapBias * sign(dot(r, n)) * n;
+  }}
+  return vec3(0.0);  // out of bounces, as a chain of mirrors fades
 }}
 """
 
@@ -118,19 +191,29 @@ class LocalizedMethod(CubeMapMethod):
 
     name: ClassVar[str] = "localized"
     parallax: ClassVar[bool] = True
-    exact_for: ClassVar[frozenset[str]] = frozenset({"near"})
+    exact_for: ClassVar[frozenset[str]] = frozenset({"near", "concave"})
 
     def __init__(self, renderer: vtkRenderer, actor: vtkActor, options: ReflectionOptions) -> None:
         super().__init__(renderer, actor, options)
         self.distance = DistancePass(self.window)
+        # The reflector's own surface seen from its centre: a second layer,
+        # captured only while it is concave (it sees itself).
+        self.self_capture = CubeCapture(self.window)
+        self.self_map = RenderTarget(self.window, depth=False)
+        self.self_distance = DistancePass(self.window)
+        self.self_layer = False
         self._far = 1.0
+        self._self_far = 1.0
         self._centre = np.zeros(3)
         self._radius = 1.0
 
     @classmethod
     def lookup(cls, variant: ShaderVariant) -> list[tuple[str, str, str]]:
+        # While the self layer is captured the reflector writes its normals.
         shade = surface_shader.shade(
-            "pvenvmapLocalized(pvenvmapTexture, pvenvmapDistance, pvenvmapOrigin, pvenvmapR)",
+            "(pvenvmapWriteNormal == 1 ? 0.5 + 0.5 * pvenvmapN : "
+            "pvenvmapLocalized(pvenvmapTexture, pvenvmapDistance, pvenvmapSelfTexture, "
+            "pvenvmapSelfDistance, pvenvmapOrigin, pvenvmapR))",
             variant,
         )
         return [
@@ -151,16 +234,22 @@ class LocalizedMethod(CubeMapMethod):
 
     def install(self, data: vtkDataSet) -> None:
         super().install(data)
-        self.actor.GetProperty().SetTexture(DISTANCE_TEXTURE, self.distance.target.texture)
+        prop = self.actor.GetProperty()
+        prop.SetTexture(DISTANCE_TEXTURE, self.distance.target.texture)
+        prop.SetTexture(SELF_TEXTURE, self.self_map.texture)
+        prop.SetTexture(SELF_DISTANCE_TEXTURE, self.self_distance.target.texture)
         # VTK declares a custom uniform only once it has a value.
         self._set_search_uniforms(np.zeros(3))
+        self.actor.GetShaderProperty().GetFragmentCustomUniforms().SetUniformi(
+            "pvenvmapWriteNormal", 0
+        )
 
     def prepare(self, background) -> None:
         super().prepare(background)
-        target = self.distance.target
-        if target.size == (0, 0):
-            target.ensure_size(1, 1)
-            target.clear((1.0, 1.0, 1.0))  # the sentinel: nothing captured
+        for target in (self.distance.target, self.self_distance.target, self.self_map):
+            if target.size == (0, 0):
+                target.ensure_size(1, 1)
+                target.clear((1.0, 1.0, 1.0))  # the sentinel: nothing captured
 
     def finish(self, job: CaptureJob) -> None:
         super().finish(job)
@@ -170,6 +259,40 @@ class LocalizedMethod(CubeMapMethod):
         self._centre = np.asarray(job.centroid, dtype=float)
         bounds = np.asarray(self.actor.GetBounds(), dtype=float)
         self._radius = max(0.5 * float(np.linalg.norm(bounds[1::2] - bounds[0::2])), 1e-12)
+        self.self_layer = job.concave
+        if self.self_layer:
+            self._capture_self(job)
+
+    def _capture_self(self, job: CaptureJob) -> None:
+        """The reflector alone, its normals drawn, from its centre into the layer."""
+        scale = self.capture_scale(job.face_size)
+        clip = clipping_range(job.centroid, [self.actor.GetBounds()], scale=scale)
+
+        def turn_to(eye_to_world: np.ndarray, eye_position: np.ndarray) -> None:
+            self.face_view(eye_to_world, parallel=False, eye_position=eye_position)
+
+        uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
+        uniforms.SetUniformi("pvenvmapWriteNormal", 1)
+        uniforms.SetUniformf("pvenvmapReflectivity", 1.0)  # nothing of its lighting mixed in
+        self.self_capture.capture(
+            props=[self.actor],
+            lights=job.lights,
+            background=(0.0, 0.0, 0.0),
+            centroid=job.centroid,
+            frames=self.frames(job.map_frame),
+            face_size=job.face_size,
+            scale=scale,
+            clip=clip,
+            before_face=turn_to,
+        )
+        uniforms.SetUniformi("pvenvmapWriteNormal", 0)
+        uniforms.SetUniformf("pvenvmapReflectivity", float(self.options.reflectivity))
+        atlas = self.self_capture.atlas
+        self.self_map.ensure_size(*atlas.size)
+        with saved_framebuffers(self.window):
+            self._copier.copy(atlas, self.self_map, (0, 0, *atlas.size))
+        self.self_distance.run(atlas, *clip)
+        self._self_far = float(clip[1])
 
     def face_view(
         self, eye_to_map: np.ndarray, *, parallel: bool, eye_position: np.ndarray
@@ -184,17 +307,26 @@ class LocalizedMethod(CubeMapMethod):
         # Half the linear steps fall within two reflector radii of the surface.
         uniforms.SetUniformf("pvenvmapSearch", 2.0 * self._radius)
         uniforms.SetUniformf("pvenvmapBias", 1e-3 * self._radius)
+        uniforms.SetUniformi("pvenvmapSelfLayer", int(self.self_layer))
+        uniforms.SetUniformf("pvenvmapSelfFar", self._self_far)
 
     def images(self) -> dict[str, np.ndarray]:
         out = super().images()
         if self.distance.target.size not in ((0, 0), (1, 1)):
             out["distance"] = self.distance.target.read_rgb()
+        if self.self_layer and self.self_map.size != (1, 1):
+            out["self_normals"] = self.self_map.read_rgb()
         return out
 
     def release(self) -> None:
         uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
-        for name in ("pvenvmapEyeOrigin", "pvenvmapFar", "pvenvmapSearch", "pvenvmapBias"):
+        for name in _UNIFORMS:
             uniforms.RemoveUniform(name)
-        self.actor.GetProperty().RemoveTexture(DISTANCE_TEXTURE)
+        prop = self.actor.GetProperty()
+        for name in (DISTANCE_TEXTURE, SELF_TEXTURE, SELF_DISTANCE_TEXTURE):
+            prop.RemoveTexture(name)
         self.distance.release()
+        self.self_distance.release()
+        self.self_capture.release()
+        self.self_map.release()
         super().release()

@@ -225,3 +225,44 @@ def seam_errors(
     theta = spheremap.reflection_angle_degrees(eye)
     near_border = (to_border < 1.0) & (theta < 150)
     return error[near_border], error[(to_border > 3) & (theta < 150)]
+
+
+def true_mirror_error(scene: str, method: str, *, resolution: int = 128, window: int = 160) -> dict:
+    """A chart scene's reflection against the true mirror and the ideal map.
+
+    Parameters
+    ----------
+    scene : str
+        One of :data:`pvenvmap.tools.scenes.CHART_SCENES`.
+    method : str
+        A ``method=`` value (``"auto"`` included).
+    resolution : int, default: 128
+    window : int, default: 160
+
+    Returns
+    -------
+    dict
+        ``psnr`` and ``wrong_fraction`` against the true mirror (``mode="surface"``),
+        ``psnr_centroid`` and ``wrong_fraction_centroid`` against the ideal map,
+        and ``method``: the method that drew it (what ``"auto"`` chose).
+    """
+    pl = measure.new_plotter(window)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", ReflectionAccuracyWarning)
+            reflectors = scenes.add_chart_scene(
+                pl, scene, {"method": method, "resolution": resolution}
+            )
+            image = pl.screenshot() / 255.0
+        surface, _ = measure.error_against_truth(image, pl, mode="surface")
+        centroid, _ = measure.error_against_truth(image, pl, mode="centroid")
+        drawn = pl.reflections[reflectors[0]].method.name
+    finally:
+        pl.close()
+    return {
+        "psnr": surface["psnr"],
+        "wrong_fraction": surface["wrong_fraction"],
+        "psnr_centroid": centroid["psnr"],
+        "wrong_fraction_centroid": centroid["wrong_fraction"],
+        "method": drawn,
+    }

@@ -115,13 +115,28 @@ def test_non_sphere_reflectors(make_mesh, tmp_path, room):
     scenes.add_room(pl, half_size=ROOM_HALF)
     if make_mesh == "file":
         reflector = pl.add_mesh(mesh, dynamic_reflection={"resolution": 128})
-    else:  # a torus's inner side sees itself: pvenvmap says so
+    else:  # a torus's inner side sees itself: an environment map says so
         with pytest.warns(ReflectionAccuracyWarning, match="concave"):
-            reflector = pl.add_mesh(mesh, dynamic_reflection={"resolution": 128})
+            reflector = pl.add_mesh(
+                mesh, dynamic_reflection={"resolution": 128, "method": "spheremap"}
+            )
     pl.camera_position = [(0.5, -3.5, 3.0), (0, 0, 0), (0, 0, 1)]
     fraction, _ = room.match(pl, reflector)
     pl.close()
     assert fraction > 0.97
+
+
+def test_auto_gives_a_concave_reflector_the_method_that_sees_itself(make_plotter, recwarn):
+    pl = make_plotter()
+    scenes.add_room(pl, half_size=ROOM_HALF)
+    torus = pl.add_mesh(
+        pv.ParametricTorus(ringradius=1.2, crosssectionradius=0.5), dynamic_reflection=True
+    )
+    pl.screenshot()
+    reflection = pl.reflections[torus]
+    assert reflection.method.name == "localized" and "concave" in reflection.reason
+    assert "self_normals" in reflection.images()  # its own surface, captured as a layer
+    assert not [w for w in recwarn if issubclass(w.category, ReflectionAccuracyWarning)]
 
 
 def test_capture_faces_show_the_walls_their_directions_predict(room, frame):

@@ -91,7 +91,7 @@ def test_concave_reflector_sees_itself_only_in_surface_mode():
     # the inside of a hemisphere bowl faces the camera
     bowl = pv.Sphere(radius=1.5, start_phi=90, end_phi=180).rotate_x(90)
     with pytest.warns(ReflectionAccuracyWarning, match="concave"):
-        pl.add_mesh(bowl, dynamic_reflection=True)
+        pl.add_mesh(bowl, dynamic_reflection={"method": "spheremap"})
     pl.camera_position = [(0, -5, 0.5), (0, 0, 0), (0, 0, 1)]
     composite, view = actor_data.camera_matrices(pl.renderer)
     scene = reference.scene_from_plotter(pl)

@@ -48,7 +48,7 @@ def test_concave_reflectors_are_warned_about(mesh):
     pl = measure.new_plotter(120)
     scenes.add_room(pl, half_size=ROOM_HALF)
     with pytest.warns(ReflectionAccuracyWarning, match="concave") as record:
-        pl.add_mesh(mesh, dynamic_reflection=True)
+        pl.add_mesh(mesh, dynamic_reflection={"method": "spheremap"})
     assert record[0].filename == __file__
     with warnings.catch_warnings():
         warnings.simplefilter("error", ReflectionAccuracyWarning)
@@ -60,7 +60,7 @@ def test_a_reflector_that_becomes_concave_is_warned_about_when_drawn():
     pl = measure.new_plotter(120)
     scenes.add_room(pl, half_size=ROOM_HALF)
     mesh = pv.Sphere(radius=1.0)
-    pl.add_mesh(mesh, dynamic_reflection=True)
+    pl.add_mesh(mesh, dynamic_reflection={"method": "spheremap"})
     pl.screenshot()
     mesh.copy_from(pv.ParametricTorus(ringradius=1.2, crosssectionradius=0.5))
     with pytest.warns(ReflectionAccuracyWarning, match="concave") as record:

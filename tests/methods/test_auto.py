@@ -1,0 +1,56 @@
+"""method="auto" (the default): the method that is right for the reflector and the scene."""
+
+from __future__ import annotations
+
+import pytest
+import pyvista as pv
+
+from pvenvmap import ReflectionAccuracyWarning
+
+
+def test_a_flat_mesh_gets_the_planar_mirror_and_no_near_object_warning(make_plotter, recwarn):
+    pl = make_plotter()
+    pl.add_mesh(pv.Cube(center=(0, 0, 0.6)), color="red")  # on the floor: near
+    floor = pl.add_mesh(pv.Plane(i_size=8, j_size=8), dynamic_reflection=True)
+    pl.screenshot()
+    reflection = pl.reflections[floor]
+    assert reflection.options.method == "auto"
+    assert reflection.method.name == "planar" and "flat" in reflection.reason
+    assert not [w for w in recwarn if issubclass(w.category, ReflectionAccuracyWarning)]
+
+
+@pytest.mark.parametrize(
+    ("distance", "expected"),
+    [(2.0, "localized"), (400.0, "spheremap")],
+)
+def test_a_curved_mesh_gets_localized_when_objects_are_near(make_plotter, distance, expected):
+    pl = make_plotter()
+    pl.add_mesh(pv.Cube(center=(distance, 0, 0), x_length=2, y_length=2, z_length=2))
+    actor = pl.add_mesh(pv.Sphere(radius=1.0), dynamic_reflection=True)
+    pl.screenshot()
+    reflection = pl.reflections[actor]
+    assert reflection.method.name == expected
+    assert ("radii" in reflection.reason) and reflection.reason
+
+
+def test_auto_decides_again_when_the_reflector_changes(make_plotter, frame):
+    pl = make_plotter()
+    pl.add_mesh(pv.Cube(center=(0, 0, 1.5)), color="red")
+    sheet = pv.Plane(i_size=6, j_size=6, i_resolution=20, j_resolution=20)
+    actor = pl.add_mesh(sheet, dynamic_reflection=True)
+    frame(pl)
+    reflection = pl.reflections[actor]
+    assert reflection.method.name == "planar"
+    sheet.points[:, 2] = 0.3 * (sheet.points[:, 0] ** 2)  # bent: no longer flat
+    sheet.Modified()
+    frame(pl)
+    assert reflection.method.name == "localized"
+    assert reflection.captures >= 1
+
+
+def test_a_method_asked_for_by_name_is_kept_and_says_so(make_plotter):
+    pl = make_plotter()
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection={"method": "cubemap"})
+    reflection = pl.reflections[actor]
+    assert reflection.method.name == "cubemap"
+    assert reflection.reason == "method='cubemap' was asked for"
