@@ -72,7 +72,7 @@ class Reflections:
         self._plotter = plotter
         self._items: dict[int, DynamicReflection] = {}
         self._observers: dict[int, tuple[Any, int]] = {}
-        self._faults: dict[int, tuple[str, Any]] = {}
+        self._faults: dict[int, str] = {}
         _REGISTRIES.add(self)
 
     def add(
@@ -157,14 +157,16 @@ class Reflections:
                 # later frames: the cause (an emptied mesh, a removed light)
                 # may go away.
                 message = f"{type(error).__name__}: {error}"
-                if self._faults.get(key, (None,))[0] != message:
+                if self._faults.get(key) != message:
                     warnings.warn(
                         f"the dynamic reflection on {_actor_name(reflection.actor)} could not be "
                         f"updated ({message}); it shows its last map and retries every frame",
                         RuntimeWarning,
                         stacklevel=diagnostics.user_stacklevel(),
                     )
-                self._faults[key] = (message, error)
+                # The message only: the exception's traceback would keep the
+                # plotter's frames alive.
+                self._faults[key] = message
             else:
                 self._faults.pop(key, None)
         if len(mine) > 1:
@@ -178,7 +180,7 @@ class Reflections:
     def faults(self) -> dict:
         """The reflections whose last update failed: ``{actor name: message}``."""
         names = {id(r.actor): _actor_name(r.actor) for r in self._items.values()}
-        return {names[k]: message for k, (message, _) in self._faults.items() if k in names}
+        return {names[k]: message for k, message in self._faults.items() if k in names}
 
     def __getitem__(self, actor: vtkActor) -> DynamicReflection:
         self._prune()

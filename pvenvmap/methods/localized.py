@@ -111,51 +111,58 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
   // come out in front.
   float previousSelf = withSelf ? pvenvmapGap(selfDistances, pvenvmapSelfFar, origin, uv) : -1e30;
   bool selfArmed = previousSelf < 0.0;
+  int crossed = 0;  // 1: the environment, 2: the reflector itself
+  float t = 0.0, gap = 0.0;
   if (previousGap < 0.0)
   {{
+    // The loop only brackets the crossing; refinement follows it, so that
+    // each step stays one or two lookups.
     for (int i = 1; i <= {LINEAR_STEPS}; ++i)
     {{
       float s = 0.995 * float(i) / {float(LINEAR_STEPS)};
-      float t = pvenvmapSearch * s / (1.0 - s);
-      float gap = pvenvmapGap(distances, pvenvmapFar, origin + t * r, uv);
+      t = pvenvmapSearch * s / (1.0 - s);
       if (withSelf)
       {{
-        float self = pvenvmapGap(selfDistances, pvenvmapSelfFar, origin + t * r, uv);
-        if (selfArmed && self >= 0.0)
-        {{
-          float selfMid, selfBeyond;
-          float at = pvenvmapRefine(selfDistances, pvenvmapSelfFar, origin, r, previousT, t,
-                                    previousSelf, self, selfMid, selfBeyond);
-          vec3 hit = origin + at * r;
-          if (abs(selfMid) <= {HIT_TOLERANCE} * length(hit))
-          {{
-            selfHit = true;
-            hitPoint = hit;
-            hitNormal = normalize(texture(selfColours, pvenvmapCubeMap(hit)).rgb * 2.0 - 1.0);
-            return vec3(0.0);
-          }}
-        }}
-        selfArmed = selfArmed || self < 0.0;
-        previousSelf = self;
+        gap = pvenvmapGap(selfDistances, pvenvmapSelfFar, origin + t * r, uv);
+        if (selfArmed && gap >= 0.0) {{ crossed = 2; break; }}
+        selfArmed = selfArmed || gap < 0.0;
+        previousSelf = gap;
       }}
-      if (gap >= 0.0)
-      {{
-        float gapMid, beyond;
-        float at = pvenvmapRefine(distances, pvenvmapFar, origin, r, previousT, t,
-                                  previousGap, gap, gapMid, beyond);
-        vec3 hit = origin + at * r;
-        if (abs(gapMid) <= {HIT_TOLERANCE} * length(hit))
-        {{
-          return texture(colours, pvenvmapCubeMap(hit)).rgb;
-        }}
-        // A depth discontinuity: the ray passed behind a surface the capture
-        // point sees, and what it hits is hidden from there.  The hidden side
-        // most likely belongs to that occluder: show its colour.
-        return texture(colours, pvenvmapCubeMap(origin + beyond * r)).rgb;
-      }}
+      gap = pvenvmapGap(distances, pvenvmapFar, origin + t * r, uv);
+      if (gap >= 0.0) {{ crossed = 1; break; }}
       previousT = t;
       previousGap = gap;
     }}
+  }}
+  if (crossed == 2)
+  {{
+    float selfMid, selfBeyond;
+    float at = pvenvmapRefine(selfDistances, pvenvmapSelfFar, origin, r, previousT, t,
+                              previousSelf, gap, selfMid, selfBeyond);
+    vec3 hit = origin + at * r;
+    if (abs(selfMid) <= {HIT_TOLERANCE} * length(hit))
+    {{
+      selfHit = true;
+      hitPoint = hit;
+      hitNormal = normalize(texture(selfColours, pvenvmapCubeMap(hit)).rgb * 2.0 - 1.0);
+      return vec3(0.0);
+    }}
+    return texture(colours, pvenvmapCubeMap(r)).rgb;
+  }}
+  if (crossed == 1)
+  {{
+    float gapMid, beyond;
+    float at = pvenvmapRefine(distances, pvenvmapFar, origin, r, previousT, t,
+                              previousGap, gap, gapMid, beyond);
+    vec3 hit = origin + at * r;
+    if (abs(gapMid) <= {HIT_TOLERANCE} * length(hit))
+    {{
+      return texture(colours, pvenvmapCubeMap(hit)).rgb;
+    }}
+    // A depth discontinuity: the ray passed behind a surface the capture
+    // point sees, and what it hits is hidden from there.  The hidden side
+    // most likely belongs to that occluder: show its colour.
+    return texture(colours, pvenvmapCubeMap(origin + beyond * r)).rgb;
   }}
   return texture(colours, pvenvmapCubeMap(r)).rgb;
 }}

@@ -20,9 +20,14 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..methods import ENVIRONMENT_METHODS as METHODS
+from .. import methods as method_registry
 from . import measure
 from .scenes import CHART_SCENES, add_chart_scene
+
+METHODS = (*method_registry.METHODS, "auto")
+"""Every method, and ``auto``; a method for flat reflectors only is drawn on flat scenes only."""
+
+FLAT_SCENES = ("floor",)
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -89,28 +94,36 @@ def run(
     list of Measurement
     """
     window = window or max(sizes)
-    total = len(sizes) * len(scenes) * len(methods)
-    progress = Progress(total)
+    pairs = [(scene, method) for scene in scenes for method in methods if _applies(method, scene)]
+    progress = Progress(len(pairs) * len(sizes))
     out = []
-    for scene in scenes:
-        for method in methods:
-            for size in sizes:
-                out.append(
-                    measure.measure(
-                        lambda pl, opts, scene=scene: add_chart_scene(pl, scene, opts),
-                        scene=scene,
-                        method=method,
-                        resolution=size,
-                        window=window,
-                        frames=frames,
-                    )
+    for scene, method in pairs:
+        for size in sizes:
+            out.append(
+                measure.measure(
+                    lambda pl, opts, scene=scene: add_chart_scene(pl, scene, opts),
+                    scene=scene,
+                    method=method,
+                    resolution=size,
+                    window=window,
+                    frames=frames,
                 )
-                progress.step(f"{scene} {method} {size}px")
+            )
+            progress.step(f"{scene} {method} {size}px")
     return out
 
 
-def angular_table(*, methods=METHODS, resolution=256, window: int = 400) -> dict:
-    """Per-band angular error of every method in the direction-encoded sky."""
+def _applies(method: str, scene: str) -> bool:
+    if method == "auto":
+        return True
+    return scene in FLAT_SCENES or not method_registry.get(method).flat_only
+
+
+def angular_table(
+    *, methods=method_registry.ENVIRONMENT_METHODS, resolution=256, window: int = 400
+) -> dict:
+    """Per-band angular error of every environment-map method in the direction-encoded sky
+    (the mirror sphere at the sky's centre, where an environment map is exact)."""
     return {
         m: measure.angular_errors(method=m, resolution=resolution, window=window) for m in methods
     }
@@ -118,6 +131,10 @@ def angular_table(*, methods=METHODS, resolution=256, window: int = 400) -> dict
 
 def _xy(p):
     return p.frame_ms, p.mean_error_centroid
+
+
+def _xy_true(p):
+    return p.frame_ms, p.mean_error
 
 
 def plot(points: ArrayLike, path: str | Path) -> None:
@@ -139,30 +156,45 @@ def plot(points: ArrayLike, path: str | Path) -> None:
 
     scenes = list(dict.fromkeys(p.scene for p in points))
     methods = list(dict.fromkeys(p.method for p in points))
-    markers = dict(zip(methods, "osD^v<>", strict=False))
-    fig, axes = plt.subplots(1, len(scenes), figsize=(4.4 * len(scenes), 4.2), squeeze=False)
-    for ax, scene in zip(axes[0], scenes, strict=True):
-        mine = [p for p in points if p.scene == scene]
-        for method in methods:
-            pts = sorted((p for p in mine if p.method == method), key=lambda p: p.resolution)
-            xs, ys = zip(*(_xy(p) for p in pts), strict=True)
-            ax.plot(xs, ys, marker=markers[method], label=method)
-            for p, x, y in zip(pts, xs, ys, strict=True):
-                ax.annotate(str(p.resolution), (x, y), fontsize=6)
-        front = sorted((mine[i] for i in pareto_front([_xy(p) for p in mine])), key=_xy)
-        fx, fy = zip(*(_xy(p) for p in front), strict=True)
-        ax.plot(fx, fy, "k--", lw=1, label="Pareto front")
-        ax.scatter(fx, fy, s=90, facecolors="none", edgecolors="k")
-        floor = min(p.mean_error for p in mine)
-        ax.axhline(floor, color="gray", lw=0.8, ls=":", label="best vs true mirror")
-        plain = float(np.median([p.plain_ms for p in mine]))
-        ax.axvline(plain, color="gray", lw=0.8, ls="-.", label="plain frame")
-        ax.set_yscale("log")  # frame times span well under a decade: x stays linear
-        ax.set_title(scene)
-        ax.set_xlabel("ms per frame with a live update")
-        ax.set_ylabel("mean colour error vs ideal environment map")
-        ax.grid(True, which="both", alpha=0.3)
-    axes[0][0].legend(fontsize=7)
+    markers = dict(zip(methods, "osD^v<>Px", strict=False))
+    rows = (
+        (_xy, "mean colour error vs ideal environment map"),
+        (_xy_true, "mean colour error vs true mirror"),
+    )
+    fig, axes = plt.subplots(
+        len(rows), len(scenes), figsize=(4.4 * len(scenes), 4.0 * len(rows)), squeeze=False
+    )
+    for row, (xy, label) in zip(axes, rows, strict=True):
+        for ax, scene in zip(row, scenes, strict=True):
+            mine = [p for p in points if p.scene == scene]
+            for method in methods:
+                pts = sorted((p for p in mine if p.method == method), key=lambda p: p.resolution)
+                if not pts:
+                    continue
+                xs, ys = zip(*(xy(p) for p in pts), strict=True)
+                style = {"color": "k", "lw": 2.0} if method == "auto" else {}
+                ax.plot(xs, ys, marker=markers[method], label=method, **style)
+                for p, x, y in zip(pts, xs, ys, strict=True):
+                    ax.annotate(str(p.resolution), (x, y), fontsize=6)
+            front = sorted((mine[i] for i in pareto_front([xy(p) for p in mine])), key=xy)
+            fx, fy = zip(*(xy(p) for p in front), strict=True)
+            ax.plot(fx, fy, "k--", lw=1, label="Pareto front")
+            ax.scatter(fx, fy, s=90, facecolors="none", edgecolors="k")
+            if xy is _xy:
+                floor = min(p.mean_error for p in mine)
+                ax.axhline(floor, color="gray", lw=0.8, ls=":", label="best vs true mirror")
+            plain = float(np.median([p.plain_ms for p in mine]))
+            ax.axvline(plain, color="gray", lw=0.8, ls="-.", label="plain frame")
+            ax.set_yscale("log")  # frame times span well under a decade: x stays linear
+            ax.set_title(scene)
+            ax.set_xlabel("ms per frame with a live update")
+            ax.set_ylabel(label)
+            ax.grid(True, which="both", alpha=0.3)
+    handles = {}
+    for ax in axes.ravel():
+        for handle, name in zip(*ax.get_legend_handles_labels(), strict=True):
+            handles.setdefault(name, handle)
+    fig.legend(handles.values(), handles.keys(), loc="upper right", fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -177,11 +209,14 @@ def write(points: ArrayLike, angular: ArrayLike, output_dir) -> dict:
         writer = csv.DictWriter(f, fieldnames=list(rows[0]))
         writer.writeheader()
         writer.writerows(rows)
-    front = {}
+    front, front_true = {}, {}
     for scene in dict.fromkeys(p.scene for p in points):
         mine = [p for p in points if p.scene == scene]
         front[scene] = [
             (mine[i].method, mine[i].resolution) for i in pareto_front([_xy(p) for p in mine])
+        ]
+        front_true[scene] = [
+            (mine[i].method, mine[i].resolution) for i in pareto_front([_xy_true(p) for p in mine])
         ]
 
     def clean(value):
@@ -194,7 +229,18 @@ def write(points: ArrayLike, angular: ArrayLike, output_dir) -> dict:
         return value
 
     with open(output / "chart.json", "w") as f:
-        json.dump(clean({"points": rows, "pareto_front": front, "angular": angular}), f, indent=1)
+        json.dump(
+            clean(
+                {
+                    "points": rows,
+                    "pareto_front": front,
+                    "pareto_front_true_mirror": front_true,
+                    "angular": angular,
+                }
+            ),
+            f,
+            indent=1,
+        )
     plot(points, output / "chart.png")
     return {name: str(output / name) for name in ("chart.png", "chart.csv", "chart.json")}
 
@@ -220,7 +266,7 @@ def main(*, quick: bool, output_dir: str, replot: str | None = None) -> int:
     if replot:
         points, angular = load(replot)
     elif quick:
-        points = run(sizes=QUICK_SIZES, scenes=("far", "near"), window=200, frames=2)
+        points = run(sizes=QUICK_SIZES, scenes=("far", "near", "floor"), window=200, frames=2)
         angular = angular_table(resolution=128, window=200)
     else:
         points = run()

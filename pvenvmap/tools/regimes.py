@@ -266,3 +266,100 @@ def true_mirror_error(scene: str, method: str, *, resolution: int = 128, window:
         "wrong_fraction_centroid": centroid["wrong_fraction"],
         "method": drawn,
     }
+
+
+PLANAR_WINDOW = (240, 180)
+PLANAR_CAMERA = ((6.0, -7.0, 4.0), (0.0, 0.0, 0.5), (0.0, 0.0, 1.0))
+
+
+def _planar_objects():
+    """Unlit objects above the plane z = 0 of the mirror's frame, and one below it."""
+    above = [
+        (pv.Cube(center=(1.0, 0.5, 1.0), x_length=1.0, y_length=1.5, z_length=2.0), "red"),
+        (pv.Sphere(radius=0.8, center=(-1.5, 1.0, 0.9)), "lime"),
+        (pv.Cone(center=(0.5, -2.0, 1.2), direction=(0, 0, 1), height=2.0, radius=0.6), "blue"),
+    ]
+    below = [(pv.Sphere(radius=1.0, center=(0.0, 0.0, -1.6)), "yellow")]
+    return above, below
+
+
+def _planar_render(mesh, matrix, reflect, camera, mode: str, method: str):
+    pl = pv.Plotter(off_screen=True, window_size=PLANAR_WINDOW)
+    try:
+        pl.background_color = (0.1, 0.2, 0.3) if mode != "mask" else (0.0, 0.0, 0.0)
+        above, below = _planar_objects()
+        for part, color in above:
+            shown = "black" if mode == "mask" else color
+            pl.add_mesh(part, color=shown, lighting=False).user_matrix = matrix
+            if mode == "truth":
+                pl.add_mesh(part, color=color, lighting=False).user_matrix = reflect @ matrix
+        for part, color in below:
+            if mode == "mirror":  # behind the mirror: must not leak into the reflection
+                pl.add_mesh(part, color=color, lighting=False).user_matrix = matrix
+        if mode == "mirror":
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", ReflectionAccuracyWarning)
+                actor = pl.add_mesh(mesh, dynamic_reflection={"method": method})
+        else:
+            actor = pl.add_mesh(mesh, color="white", lighting=False)
+            actor.visibility = mode != "truth"
+        actor.user_matrix = matrix
+        pl.camera_position = [tuple(c) for c in camera]
+        pl.reset_camera_clipping_range()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", ReflectionAccuracyWarning)  # measured on purpose
+            pl.render()
+            image = pl.screenshot()
+        drawn = pl.reflections[actor].method.name if mode == "mirror" else None
+    finally:
+        pl.close()
+    return image, drawn
+
+
+def planar_mirror_error(
+    mesh: pv.PolyData,
+    matrix: ArrayLike | None = None,
+    *,
+    camera=PLANAR_CAMERA,
+    method: str = "planar",
+) -> dict:
+    """A flat mirror's pixels against the scene's mirror image rendered directly.
+
+    Three unlit objects stand on the mirror's side of its plane and one
+    behind it (it must not show).  The truth draws the objects a second
+    time, reflected through the plane, with the mirror itself hidden; the
+    mirror's own visible pixels (less two pixels at its edges) are judged.
+
+    Parameters
+    ----------
+    mesh : pyvista.PolyData
+        A flat mesh whose plane, before ``matrix``, is z = 0 with normal +z.
+    matrix : (4, 4) float, optional
+        The mirror's and the objects' transform (identity by default).
+    camera : camera position, default: :data:`PLANAR_CAMERA`
+    method : str, default: "planar"
+
+    Returns
+    -------
+    dict
+        ``psnr``, ``wrong_fraction``, ``pixels`` (judged) and ``method``.
+    """
+    from scipy import ndimage
+
+    from ..geometry import mirror
+    from ..truth import metrics
+
+    matrix = np.eye(4) if matrix is None else np.asarray(matrix, dtype=float)
+    reflect = mirror.reflection_matrix(matrix[:3, 3], matrix[:3, :3] @ [0.0, 0.0, 1.0])
+    shown, drawn = _planar_render(mesh.copy(), matrix, reflect, camera, "mirror", method)
+    truth, _ = _planar_render(mesh.copy(), matrix, reflect, camera, "truth", method)
+    mask, _ = _planar_render(mesh.copy(), matrix, reflect, camera, "mask", method)
+    judged = ndimage.binary_erosion(mask.min(axis=2) > 250, iterations=2)
+    a, b = shown[judged] / 255.0, truth[judged] / 255.0
+    return {
+        "psnr": metrics.psnr(a, b),
+        "wrong_fraction": metrics.wrong_fraction(a, b),
+        "pixels": int(judged.sum()),
+        "truth_contrast": float(b.std()),
+        "method": drawn,
+    }

@@ -111,7 +111,7 @@ def direction_sky(
     return sky
 
 
-CHART_SCENES = ("far", "near", "concave", "two")
+CHART_SCENES = ("far", "near", "concave", "two", "floor")
 
 
 def add_chart_scene(plotter: pv.Plotter, name: str, options: dict) -> list:
@@ -120,10 +120,11 @@ def add_chart_scene(plotter: pv.Plotter, name: str, options: dict) -> list:
     Parameters
     ----------
     plotter : pyvista.Plotter
-    name : {"far", "near", "concave", "two"}
+    name : {"far", "near", "concave", "two", "floor"}
         ``far``: a sphere in a large room with distant objects; ``near``:
         objects within two radii of the sphere; ``concave``: a bowl that
-        sees itself; ``two``: two spheres that see each other.
+        sees itself; ``two``: two spheres that see each other; ``floor``: a
+        flat mirror floor under a few objects.
     options : dict or False
         ``dynamic_reflection`` options for the reflectors; ``False`` draws
         them as plain actors (the benchmark's baseline frame).
@@ -158,6 +159,16 @@ def add_chart_scene(plotter: pv.Plotter, name: str, options: dict) -> list:
             pv.Plane(center=(0, 0, -1.05), i_size=6, j_size=6), color="gray", lighting=False
         )
         reflectors = [plotter.add_mesh(sphere, dynamic_reflection=options)]
+    elif name == "floor":
+        for center, color in (((1.0, 0.5, 0.0), "tomato"), ((-1.4, 1.2, 0.2), "gold")):
+            plotter.add_mesh(pv.Sphere(radius=0.6, center=center), color=color, lighting=False)
+        plotter.add_mesh(
+            pv.Cube(center=(0.2, 2.6, 0.3), x_length=1.2, y_length=0.6, z_length=1.8),
+            color="teal",
+            lighting=False,
+        )
+        floor = pv.Plane(center=(0, 0, -0.7), i_size=8, j_size=8, i_resolution=8, j_resolution=8)
+        reflectors = [plotter.add_mesh(floor, dynamic_reflection=options)]
     elif name == "concave":
         bowl = pv.Sphere(
             radius=1.5, start_phi=70, end_phi=180, theta_resolution=96, phi_resolution=96
@@ -169,6 +180,8 @@ def add_chart_scene(plotter: pv.Plotter, name: str, options: dict) -> list:
             plotter.add_mesh(sphere.translate((1.3, 0, 0)), dynamic_reflection=options),
         ]
     plotter.camera_position = [(0.6, -4.2, 1.6), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
+    if name == "floor":
+        plotter.camera_position = [(1.5, -6.5, 2.8), (0.0, 0.5, -0.3), (0.0, 0.0, 1.0)]
     if name == "two":
         plotter.camera_position = [(0.3, -5.5, 1.8), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
     return reflectors

@@ -5,58 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import pyvista as pv
-from scipy import ndimage
 
-from pvenvmap.geometry import mirror
-from pvenvmap.truth import metrics
+from pvenvmap.tools import regimes
 
-SIZE = (240, 180)
-BACKGROUND = (0.1, 0.2, 0.3)
-CAMERA = [(6.0, -7.0, 4.0), (0.0, 0.0, 0.5), (0.0, 0.0, 1.0)]
-
-
-def objects():
-    """Unlit objects above the plane z = 0 (in mirror frame), and one below it."""
-    above = [
-        (pv.Cube(center=(1.0, 0.5, 1.0), x_length=1.0, y_length=1.5, z_length=2.0), "red"),
-        (pv.Sphere(radius=0.8, center=(-1.5, 1.0, 0.9)), "lime"),
-        (pv.Cone(center=(0.5, -2.0, 1.2), direction=(0, 0, 1), height=2.0, radius=0.6), "blue"),
-    ]
-    below = [(pv.Sphere(radius=1.0, center=(0.0, 0.0, -1.6)), "yellow")]
-    return above, below
-
-
-def place(actor, matrix):
-    actor.user_matrix = matrix
-    return actor
-
-
-def render(mirror_mesh, mirror_matrix, *, camera, make_plotter, reflect, mode):
-    """``mode``: "mirror" (pvenvmap), "truth" (mirror image drawn directly), "mask"."""
-    pl = make_plotter(window_size=SIZE)
-    pl.background_color = BACKGROUND if mode != "mask" else (0, 0, 0)
-    above, below = objects()
-    for mesh, color in above:
-        if mode == "mask":
-            place(pl.add_mesh(mesh, color="black", lighting=False), mirror_matrix)
-        else:
-            place(pl.add_mesh(mesh, color=color, lighting=False), mirror_matrix)
-            if mode == "truth":
-                place(pl.add_mesh(mesh, color=color, lighting=False), reflect @ mirror_matrix)
-    for mesh, color in below:
-        if mode == "mirror":  # behind the mirror: must not leak into the reflection
-            place(pl.add_mesh(mesh, color=color, lighting=False), mirror_matrix)
-    if mode == "mirror":
-        actor = pl.add_mesh(mirror_mesh, dynamic_reflection={"method": "planar"})
-    else:
-        actor = pl.add_mesh(mirror_mesh, color="white", lighting=False)
-        if mode == "truth":
-            actor.visibility = False
-    place(actor, mirror_matrix)
-    pl.camera_position = camera
-    pl.reset_camera_clipping_range()
-    pl.render()
-    return pl, pl.screenshot()
+SIZE = regimes.PLANAR_WINDOW
+CAMERA = regimes.PLANAR_CAMERA
 
 
 MIRRORS = {
@@ -70,22 +23,26 @@ MIRRORS = {
 
 
 @pytest.mark.parametrize("name", list(MIRRORS))
-def test_planar_mirror_matches_the_mirror_image_rendered_directly(name, make_plotter):
+def test_planar_mirror_matches_the_mirror_image_rendered_directly(name):
     make_mesh, matrix = MIRRORS[name]
-    normal = matrix[:3, :3] @ [0.0, 0.0, 1.0]
-    reflect = mirror.reflection_matrix(matrix[:3, 3], normal)
-    args = dict(camera=CAMERA, make_plotter=make_plotter, reflect=reflect)
-    pl, shown = render(make_mesh(), matrix, mode="mirror", **args)
-    _, truth = render(make_mesh(), matrix, mode="truth", **args)
-    _, mask = render(make_mesh(), matrix, mode="mask", **args)
-    mirror_pixels = ndimage.binary_erosion(mask.min(axis=2) > 250, iterations=2)
-    assert mirror_pixels.sum() > 3000
-    reflection = pl.reflections[pl.renderer.actors[list(pl.renderer.actors)[-1]]]
-    assert reflection.method.name == "planar"
-    a, b = shown[mirror_pixels] / 255.0, truth[mirror_pixels] / 255.0
-    assert b.std() > 0.1  # the objects are in the mirror, not only sky
-    psnr, wrong = metrics.psnr(a, b), metrics.wrong_fraction(a, b)
-    assert psnr >= 35.0 and wrong <= 0.03, (psnr, wrong)
+    error = regimes.planar_mirror_error(make_mesh(), matrix)
+    assert error["method"] == "planar" and error["pixels"] > 3000
+    assert error["truth_contrast"] > 0.1  # the objects are in the mirror, not only sky
+    # measured: floor 36.8 dB / 1.0%, tilted disc 40.9 dB / 0.4%
+    assert error["psnr"] >= 35.0 and error["wrong_fraction"] <= 0.03, error
+
+
+def test_an_environment_map_on_a_floor_shows_nothing_of_what_stands_on_it():
+    """The reason a flat mirror needs its own method (measured 11.1 dB, 29% wrong)."""
+    make_mesh, matrix = MIRRORS["floor"]
+    error = regimes.planar_mirror_error(make_mesh(), matrix, method="spheremap")
+    assert error["psnr"] < 15.0 and error["wrong_fraction"] > 0.2, error
+
+
+def test_auto_draws_a_floor_with_the_planar_mirror():
+    make_mesh, matrix = MIRRORS["floor"]
+    error = regimes.planar_mirror_error(make_mesh(), matrix, method="auto")
+    assert error["method"] == "planar" and error["psnr"] >= 35.0
 
 
 def test_seen_from_behind_the_mirror_shows_its_plain_surface(make_plotter):

@@ -1,0 +1,24 @@
+"""The speed/accuracy chart on every scene and method, at the sizes the docs show.
+
+    python benchmarks/true_mirror_chart.py [OUTPUT_DIR]
+
+``pvenvmap chart`` runs every face size from 32 to 1024 in a window as large
+as the largest face; this runs 32, 128 and 256 in a 256-px window (a few
+minutes on 2 cores) and writes chart.png, chart.csv and chart.json.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+
+from pvenvmap.tools import chart
+
+if __name__ == "__main__":
+    output = sys.argv[1] if len(sys.argv) > 1 else "docs/data"
+    points = chart.run(sizes=(32, 128, 256), window=256, frames=3)
+    angular = chart.angular_table(resolution=256, window=256)
+    for _name, path in chart.write(points, angular, output).items():
+        print(f"wrote {path}")
