@@ -313,7 +313,7 @@ class LocalizedMethod(CubeMapMethod):
         uniforms.SetUniformf("pvenvmapFar", self._far)
         # Half the linear steps fall within two reflector radii of the surface.
         uniforms.SetUniformf("pvenvmapSearch", 2.0 * self._radius)
-        uniforms.SetUniformf("pvenvmapBias", 1e-3 * self._radius)
+        uniforms.SetUniformf("pvenvmapBias", 1e-4 * self._radius)
         uniforms.SetUniformi("pvenvmapSelfLayer", int(self.self_layer))
         uniforms.SetUniformf("pvenvmapSelfFar", self._self_far)
 
