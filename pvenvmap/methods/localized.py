@@ -63,6 +63,10 @@ LINEAR_STEPS = 12
 SECANT_STEPS = 5
 """Secant refinements of a crossing."""
 
+ARM_MARGIN = 0.02
+"""How far in front of the reflector's own layer (a fraction of the depth) a ray must be
+before meeting that layer counts."""
+
 BOUNCES = 4
 """Reflections followed off the reflector's own surface (then black, as the truth does)."""
 
@@ -110,7 +114,9 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
   // (the outside of a bowl, seen from its centre) only meets it once it has
   // come out in front.
   float previousSelf = withSelf ? pvenvmapGap(selfDistances, pvenvmapSelfFar, origin, uv) : -1e30;
-  bool selfArmed = previousSelf < 0.0;
+  // "In front" must be clearly so: on the reflector's own surface the
+  // nearest-sampled layer is as likely a texel in front as behind.
+  bool selfArmed = previousSelf < -{ARM_MARGIN} * length(origin);
   int crossed = 0;  // 1: the environment, 2: the reflector itself
   float t = 0.0, gap = 0.0;
   if (previousGap < 0.0)
@@ -125,7 +131,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
       {{
         gap = pvenvmapGap(selfDistances, pvenvmapSelfFar, origin + t * r, uv);
         if (selfArmed && gap >= 0.0) {{ crossed = 2; break; }}
-        selfArmed = selfArmed || gap < 0.0;
+        selfArmed = selfArmed || gap < -{ARM_MARGIN} * length(origin + t * r);
         previousSelf = gap;
       }}
       gap = pvenvmapGap(distances, pvenvmapFar, origin + t * r, uv);
@@ -185,8 +191,13 @@ vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfCol
 }}
 """
 
+# The start is lifted off the surface on the viewer's side: a mesh whose
+# normals disagree with its winding (some isosurfaces) would otherwise start
+# its rays inside itself.
 _LOCALIZED_IMPL = """
-  vec3 pvenvmapN = pvenvmapEyeToMap * normalize(normalVCVSOutput);
+  vec3 pvenvmapNormalEye = normalize(normalVCVSOutput);
+  if (dot(pvenvmapNormalEye, pvenvmapView) > 0.0) { pvenvmapNormalEye = -pvenvmapNormalEye; }
+  vec3 pvenvmapN = pvenvmapEyeToMap * pvenvmapNormalEye;
   vec3 pvenvmapOrigin = pvenvmapEyeToMap * vertexVC.xyz + pvenvmapEyeOrigin
                         + pvenvmapBias * pvenvmapN;
 """

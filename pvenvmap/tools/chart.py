@@ -14,7 +14,6 @@ import csv
 import json
 import math
 import sys
-import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -35,29 +34,6 @@ if TYPE_CHECKING:
 
 FULL_SIZES = (32, 64, 128, 256, 512, 1024)
 QUICK_SIZES = (32, 128)
-
-
-class Progress:
-    """A one-line text progress bar on stderr."""
-
-    def __init__(self, total: int, stream=None) -> None:
-        self.total, self.done = total, 0
-        self.stream = stream or sys.stderr
-        self.start = time.perf_counter()
-
-    def step(self, label: str) -> None:
-        """Advance by one and redraw."""
-        self.done += 1
-        width = 30
-        filled = int(width * self.done / self.total)
-        elapsed = time.perf_counter() - self.start
-        self.stream.write(
-            f"\r[{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total} "
-            f"{elapsed:5.0f}s {label:<40}"
-        )
-        if self.done == self.total:
-            self.stream.write("\n")
-        self.stream.flush()
 
 
 def pareto_front(points: ArrayLike) -> list[int]:
@@ -95,7 +71,9 @@ def run(
     """
     window = window or max(sizes)
     pairs = [(scene, method) for scene in scenes for method in methods if _applies(method, scene)]
-    progress = Progress(len(pairs) * len(sizes))
+    from tqdm import tqdm
+
+    progress = tqdm(total=len(pairs) * len(sizes), unit="point", file=sys.stderr)
     out = []
     for scene, method in pairs:
         for size in sizes:
@@ -109,7 +87,9 @@ def run(
                     frames=frames,
                 )
             )
-            progress.step(f"{scene} {method} {size}px")
+            progress.set_postfix_str(f"{scene} {method} {size}px")
+            progress.update()
+    progress.close()
     return out
 
 

@@ -19,7 +19,8 @@ def render_demo(
     *,
     output: str = "pvenvmap-demo.png",
     gif: str | None = None,
-    method: str = "spheremap",
+    method: str = "auto",
+    mesh: str | None = None,
     window_size=(800, 600),
     frames: int = 36,
     show: bool = False,
@@ -33,7 +34,10 @@ def render_demo(
     gif : str, optional
         Also write an orbit of ``frames`` frames as a GIF.
     method : str
-        A :data:`pvenvmap.methods.ENVIRONMENT_METHODS` entry (the demo mirror is a sphere).
+        ``"auto"`` or a :data:`pvenvmap.methods.ENVIRONMENT_METHODS` entry.
+    mesh : str, optional
+        A mesh file to use as the mirror instead of the sphere
+        (:func:`pvenvmap.tools.scenes.read_mesh`).
     window_size : (2,) int
     frames : int
     show : bool
@@ -43,10 +47,11 @@ def render_demo(
     import pyvista as pv
 
     import pvenvmap  # noqa: F401
-    from pvenvmap.tools.scenes import add_demo_scene
+    from pvenvmap.tools.scenes import add_demo_scene, fitted, read_mesh
 
+    reflector = None if mesh is None else fitted(read_mesh(mesh), 2.4)
     pl = pv.Plotter(off_screen=True, window_size=list(window_size))
-    add_demo_scene(pl, method=method)
+    add_demo_scene(pl, method=method, mesh=reflector)
     pl.camera_position = [(7.5, -6.0, 4.0), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
     pl.screenshot(output)
     print(f"wrote {output}")
@@ -59,7 +64,7 @@ def render_demo(
     pl.close()
     if show:
         pl = pv.Plotter()
-        add_demo_scene(pl, method=method)
+        add_demo_scene(pl, method=method, mesh=reflector)
         pl.show()
 
 
@@ -85,6 +90,13 @@ def writable_dir(path: str) -> str:
         raise argparse.ArgumentTypeError(f"{path!r}: {error.strerror}") from None
     if not os.access(path, os.W_OK):
         raise argparse.ArgumentTypeError(f"{path!r}: cannot write there")
+    return path
+
+
+def readable_file(path: str) -> str:
+    """An existing file (``argparse`` type)."""
+    if not Path(path).is_file():
+        raise argparse.ArgumentTypeError(f"no file at {path!r}")
     return path
 
 
@@ -115,7 +127,10 @@ def main(argv=None) -> int:
     demo.add_argument(
         "--gif", default=None, type=writable_file, help="also write an orbit GIF here"
     )
-    demo.add_argument("--method", default="spheremap", choices=METHODS)
+    demo.add_argument("--method", default="auto", choices=("auto", *METHODS))
+    demo.add_argument(
+        "--mesh", default=None, type=readable_file, help="a mesh file to use as the mirror"
+    )
     demo.add_argument("--no-window", action="store_true", help="never open a window")
     chart = sub.add_parser(
         "chart", help="error against frame time for every method (PNG, CSV, JSON)"
@@ -158,6 +173,7 @@ def main(argv=None) -> int:
             output=args.output,
             gif=args.gif,
             method=args.method,
+            mesh=args.mesh,
             show=_has_display() and not args.no_window,
         )
     return 0

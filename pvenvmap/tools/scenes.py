@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pyvista as pv
 
@@ -64,8 +66,10 @@ def room_bounds(half_size: float = 10.0, center=(0.0, 0.0, 0.0)) -> np.ndarray:
     return np.column_stack([c - half_size, c + half_size]).ravel()
 
 
-def add_demo_scene(plotter: pv.Plotter, *, method: str = "spheremap") -> object:
-    """A mirror sphere among coloured objects on a checker floor.
+def add_demo_scene(
+    plotter: pv.Plotter, *, method: str = "auto", mesh: pv.DataSet | None = None
+) -> object:
+    """A mirror (a sphere, or ``mesh``) among coloured objects on a checker floor.
 
     Returns
     -------
@@ -89,8 +93,10 @@ def add_demo_scene(plotter: pv.Plotter, *, method: str = "spheremap") -> object:
     for mesh, color in objects:
         plotter.add_mesh(mesh, color=color, smooth_shading=True)
     plotter.set_background("#87a8d0")
+    if mesh is None:
+        mesh = pv.Sphere(radius=1.2, theta_resolution=96, phi_resolution=96)
     return plotter.add_mesh(
-        pv.Sphere(radius=1.2, theta_resolution=96, phi_resolution=96),
+        mesh,
         dynamic_reflection={"method": method},
     )
 
@@ -185,3 +191,35 @@ def add_chart_scene(plotter: pv.Plotter, name: str, options: dict) -> list:
     if name == "two":
         plotter.camera_position = [(0.3, -5.5, 1.8), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
     return reflectors
+
+
+def read_mesh(path: str | Path) -> pv.PolyData:
+    """A triangulated surface from a mesh file, through PyVista's readers or else trimesh's.
+
+    Raises
+    ------
+    FileNotFoundError
+        No file at ``path``.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"no mesh file at {str(path)!r}")
+    try:
+        mesh = pv.read(path)
+    except (ValueError, OSError, KeyError):
+        import trimesh
+
+        loaded = trimesh.load(path, force="mesh")
+        mesh = pv.wrap(loaded)
+    if isinstance(mesh, pv.MultiBlock):
+        mesh = mesh.combine()
+    if not isinstance(mesh, pv.PolyData):
+        mesh = mesh.extract_surface(algorithm="dataset_surface")
+    return mesh.triangulate()
+
+
+def fitted(mesh: pv.PolyData, size: float = 2.0) -> pv.PolyData:
+    """``mesh`` centred at the origin, its largest extent ``size``."""
+    mesh = mesh.translate([-c for c in mesh.center], inplace=False)
+    extent = max(b - a for a, b in zip(mesh.bounds[0::2], mesh.bounds[1::2], strict=True))
+    return mesh.scale(size / extent, inplace=False) if extent > 0 else mesh

@@ -1,7 +1,8 @@
 """Ray-mesh intersection with interpolated normals (numpy + trimesh).
 
-Embree (``pip install pvenvmap[embree]``) is used through trimesh where it is
-installed; trimesh's own intersector otherwise.  Both give the first hit.
+Embree (``embreex``, a dependency of pvenvmap on x86-64) is used through
+trimesh where it is installed; trimesh's own, about 15x slower, otherwise.
+Both give the first hit.
 """
 
 from __future__ import annotations
