@@ -20,7 +20,7 @@ line, built-in scenes).
 
 from __future__ import annotations
 
-from .diagnostics import ReflectionAccuracyWarning
+from .diagnostics import ClientSideRenderingWarning, ReflectionAccuracyWarning
 from .methods import METHODS
 from .options import ReflectionOptions, parse_options
 from .plotter import Reflections, disable, enable
@@ -32,6 +32,7 @@ enable()
 
 __all__ = [
     "METHODS",
+    "ClientSideRenderingWarning",
     "DynamicReflection",
     "ReflectionAccuracyWarning",
     "ReflectionOptions",

@@ -44,6 +44,33 @@ class ReflectionAccuracyWarning(UserWarning):
     """
 
 
+class ClientSideRenderingWarning(UserWarning):
+    """The plotter is shown by a renderer that cannot run pvenvmap's shaders.
+
+    Jupyter's client-side backends (PyVista's ``"client"`` and ``"html"``)
+    draw with vtk.js in the browser, which does not run VTK's shader
+    replacements: reflective meshes would show their plain colour.  Use the
+    ``"static"`` backend or trame's server-side rendering (``"trame"``,
+    ``"server"``).
+    """
+
+
+CLIENT_SIDE_BACKENDS = ("client", "html")
+"""PyVista Jupyter backends that render in the browser with vtk.js."""
+
+
+def warn_if_client_side(backend: str | None) -> None:
+    """Warn with :class:`ClientSideRenderingWarning` if ``backend`` renders with vtk.js."""
+    if backend in CLIENT_SIDE_BACKENDS:
+        warnings.warn(
+            f"the {backend!r} Jupyter backend renders with vtk.js, which does not run VTK's "
+            "shader replacements: dynamic reflections will show as plain surfaces. Use "
+            "pv.set_jupyter_backend('static') or trame's server-side 'trame'/'server'",
+            ClientSideRenderingWarning,
+            stacklevel=user_stacklevel(),
+        )
+
+
 def user_stacklevel() -> int:
     """``stacklevel`` for ``warnings.warn`` that names the caller's own line.
 

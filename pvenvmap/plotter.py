@@ -300,6 +300,8 @@ def enable() -> None:
         except Exception:
             state.restore(actor)
             raise
+        if self.notebook:
+            diagnostics.warn_if_client_side(pv.global_theme.jupyter_backend)
         return actor
 
     add_mesh.__signature__ = _patched_signature(original)
@@ -319,6 +321,18 @@ def enable() -> None:
 
     setattr(remove_actor_and_reflection, _PATCH_MARK, remove_actor)
     Renderer.remove_actor = remove_actor_and_reflection
+
+    show = pv.Plotter.show
+
+    @functools.wraps(show)
+    def show_and_check_backend(self, *args, **kwargs):
+        backend = kwargs.get("jupyter_backend")
+        if backend is not None and len(self.reflections):
+            diagnostics.warn_if_client_side(backend)
+        return show(self, *args, **kwargs)
+
+    setattr(show_and_check_backend, _PATCH_MARK, show)
+    pv.Plotter.show = show_and_check_backend
 
 
 class _PlotterState:
@@ -347,6 +361,9 @@ def disable() -> None:
     original = getattr(Renderer.remove_actor, _PATCH_MARK, None)
     if original is not None:
         Renderer.remove_actor = original
+    original = getattr(pv.Plotter.show, _PATCH_MARK, None)
+    if original is not None:
+        pv.Plotter.show = original
 
 
 __all__ = ["ReflectionOptions", "Reflections", "disable", "enable"]

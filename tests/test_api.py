@@ -249,3 +249,26 @@ def test_the_command_line_has_a_version_and_runs_as_a_module():
         [sys.executable, "-m", "pvenvmap", "--version"], capture_output=True, text=True, check=True
     )
     assert result.stdout.strip() == f"pvenvmap {pvenvmap.__version__}"
+
+
+def test_a_client_side_jupyter_backend_gets_one_clear_warning(make_plotter, monkeypatch):
+    """vtk.js cannot run the shader replacements: say so, rather than show a plain surface."""
+    pl = make_plotter()
+    monkeypatch.setattr(pl, "notebook", True)
+    # the theme's setter wants trame installed for "client"; the value is what matters here
+    monkeypatch.setattr(pv.global_theme, "_jupyter_backend", "client")
+    with pytest.warns(pvenvmap.ClientSideRenderingWarning, match="vtk.js"):
+        pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
+    monkeypatch.setattr(pv.global_theme, "_jupyter_backend", "static")
+    pl.add_mesh(pv.Sphere(center=(3, 0, 0)), dynamic_reflection=True)  # server side: silent
+
+
+def test_showing_with_a_client_side_backend_warns(make_plotter):
+    import warnings
+
+    pl = make_plotter()
+    pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        pl.show(jupyter_backend="html", auto_close=False)  # outside Jupyter PyVista ignores it
+    assert [w for w in caught if issubclass(w.category, pvenvmap.ClientSideRenderingWarning)]

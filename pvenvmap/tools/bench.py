@@ -133,8 +133,10 @@ def frame_ratios(
     # ratios use the second ("warm"); the first ("cold") are reported too.
     warm = {name: [] for name in [*variants, "six_faces"]}
     cold = {name: [] for name in [*variants, "six_faces"]}
+    from tqdm import tqdm
+
     try:
-        for _ in range(repeats):
+        for _ in tqdm(range(repeats), desc="frame ratios", unit="round", file=sys.stderr):
             cold["six_faces"].append(_six_bare_faces(plotters["live"]))
             for name, pl in plotters.items():
                 cold[name].append(_frame(pl))
@@ -225,8 +227,10 @@ def method_ratios(
         "planar": plotter({"update": "always", "method": "planar"}, floor=True),
     }
     times = {name: [] for name in [*plotters, "mirror_render"]}
+    from tqdm import tqdm
+
     try:
-        for _ in range(repeats):
+        for _ in tqdm(range(repeats), desc="method ratios", unit="round", file=sys.stderr):
             for name, pl in plotters.items():
                 _frame(pl)
                 times[name].append(_frame(pl))
