@@ -300,7 +300,7 @@ def enable() -> None:
         except Exception:
             state.restore(actor)
             raise
-        if self.notebook:
+        if getattr(self, "notebook", False):  # Qt plotters have no notebook mode
             diagnostics.warn_if_client_side(pv.global_theme.jupyter_backend)
         return actor
 

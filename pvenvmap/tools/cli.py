@@ -24,6 +24,7 @@ def render_demo(
     window_size=(800, 600),
     frames: int = 36,
     show: bool = False,
+    orbit_for: float | None = None,
 ) -> None:
     """Render the built-in scene: a mirror sphere among coloured objects.
 
@@ -42,8 +43,13 @@ def render_demo(
     frames : int
     show : bool
         Open an interactive window afterwards.
+    orbit_for : float, optional
+        In that window, orbit the camera for this many seconds by dragging
+        it with the mouse (the interactor's own events, as a user's), print
+        how many times the reflection was captured, and close the window.
     """
-    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+    if not show:  # headless: EGL, without VTK's "bad X server connection" warning first
+        os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
     import pyvista as pv
 
     import pvenvmap  # noqa: F401
@@ -63,9 +69,30 @@ def render_demo(
         print(f"wrote {gif}")
     pl.close()
     if show:
-        pl = pv.Plotter()
-        add_demo_scene(pl, method=method, mesh=reflector)
+        pl = pv.Plotter(window_size=list(window_size))
+        mirror = add_demo_scene(pl, method=method, mesh=reflector)
+        pl.camera_position = [(7.5, -6.0, 4.0), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
+        if orbit_for:
+            _drag_the_camera(pl, mirror, steps=max(int(10 * orbit_for), 1))
         pl.show()
+
+
+def _drag_the_camera(pl, mirror, *, steps: int) -> None:
+    """Every 100 ms, a left-button drag through the window's own interactor; then close."""
+
+    def drag(step: int) -> None:
+        interactor = pl.iren.interactor
+        x, y = (v // 2 for v in pl.window_size)
+        interactor.SetEventPosition(x, y)
+        interactor.InvokeEvent("LeftButtonPressEvent")
+        interactor.SetEventPosition(x + 12, y)
+        interactor.InvokeEvent("MouseMoveEvent")
+        interactor.InvokeEvent("LeftButtonReleaseEvent")
+        if step + 1 >= steps:
+            print(f"orbited: the reflection was captured {pl.reflections[mirror].captures} times")
+            interactor.TerminateApp()
+
+    pl.add_timer_event(max_steps=steps, duration=100, callback=drag)
 
 
 def window_size(text: str) -> tuple[int, int]:
@@ -132,6 +159,13 @@ def main(argv=None) -> int:
         "--mesh", default=None, type=readable_file, help="a mesh file to use as the mirror"
     )
     demo.add_argument("--no-window", action="store_true", help="never open a window")
+    demo.add_argument(
+        "--orbit-for",
+        type=float,
+        default=None,
+        metavar="SECONDS",
+        help="in the window, drag the camera around for SECONDS, then close it",
+    )
     chart = sub.add_parser(
         "chart", help="error against frame time for every method (PNG, CSV, JSON)"
     )
@@ -175,6 +209,7 @@ def main(argv=None) -> int:
             method=args.method,
             mesh=args.mesh,
             show=_has_display() and not args.no_window,
+            orbit_for=args.orbit_for,
         )
     return 0
 

@@ -1,0 +1,116 @@
+"""Real windows in a real X server (Xvfb): the demo's interactor, and pyvistaqt's plotters.
+
+The X server is started here; ``.ci/run`` installs it (Debian's ``xvfb``).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+QT_SCRIPT = """
+import json, sys
+import numpy as np
+import pyvista as pv
+import pvenvmap
+from pyvistaqt import BackgroundPlotter, QtInteractor
+from qtpy import QtWidgets
+
+kind = sys.argv[1]
+if kind == "background":
+    pl = BackgroundPlotter(window_size=(320, 240), show=True)
+    app = pl.app
+else:
+    app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([])
+    window = QtWidgets.QMainWindow()
+    pl = QtInteractor(window)
+    window.setCentralWidget(pl.interactor)
+    window.resize(320, 240)
+    window.show()
+pl.set_background("#304050")
+pl.add_mesh(pv.Cube(center=(2.0, 0, 0)), color="red", lighting=False)
+pl.add_mesh(pv.Cone(center=(-2.0, 0, 0)), color="yellow", lighting=False)
+mirror = pl.add_mesh(pv.Sphere(), dynamic_reflection={"method": "spheremap", "resolution": 64})
+pl.camera_position = [(0, -5, 1), (0, 0, 0), (0, 0, 1)]
+pl.render(); app.processEvents()
+reflection = pl.reflections[mirror]
+first, before = reflection.captures, pl.screenshot()
+pl.camera.azimuth = 60
+pl.render(); app.processEvents()
+after = pl.screenshot()
+changed = float(np.mean(np.abs(before.astype(int) - after.astype(int)).max(-1) > 30))
+red = int(((before[..., 0] > 200) & (before[..., 1] < 80)).sum())
+print(json.dumps({"captures": [first, reflection.captures], "changed": changed, "red": red}))
+pl.close()
+"""
+
+
+@pytest.fixture(scope="module")
+def display():
+    """A fresh Xvfb display, stopped after the module."""
+    xvfb = shutil.which("Xvfb")
+    if xvfb is None:
+        pytest.skip("Xvfb is not installed (apt-get install xvfb; .ci/run installs it)")
+    number = 90 + os.getpid() % 9
+    server = subprocess.Popen(
+        [xvfb, f":{number}", "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    socket = Path(f"/tmp/.X11-unix/X{number}")
+    for _ in range(100):
+        if socket.exists():
+            break
+        time.sleep(0.05)
+    try:
+        yield f":{number}"
+    finally:
+        server.terminate()
+        server.wait(timeout=10)
+
+
+def run(args, display, tmp_path, **env):
+    environment = {k: v for k, v in os.environ.items() if k != "VTK_DEFAULT_OPENGL_WINDOW"}
+    environment.update(DISPLAY=display, XDG_RUNTIME_DIR=str(tmp_path), **env)
+    result = subprocess.run(
+        [sys.executable, *map(str, args)],
+        cwd=tmp_path,
+        env=environment,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert "ERR|" not in result.stderr, result.stderr[-3000:]
+    return result.stdout
+
+
+def test_the_demo_window_follows_its_interactor(display, tmp_path):
+    """``pvenvmap demo`` opens a window; dragging with its own mouse events recaptures."""
+    out = run(
+        ["-m", "pvenvmap", "demo", "--output", tmp_path / "d.png", "--orbit-for", "1"],
+        display,
+        tmp_path,
+    )
+    captures = int(out.split("captured ")[1].split()[0])
+    assert captures >= 6  # every drag turned the view-dependent map
+    assert (tmp_path / "d.png").stat().st_size > 1000
+
+
+@pytest.mark.parametrize("kind", ["background", "interactor"])
+def test_pyvistaqt_plotters_show_a_live_reflection(display, tmp_path, kind):
+    pytest.importorskip("pyvistaqt", reason="pyvistaqt comes with the test extra")
+    script = tmp_path / "qt.py"
+    script.write_text(QT_SCRIPT)
+    out = run([script, kind], display, tmp_path, QT_QPA_PLATFORM="xcb")
+    result = json.loads(out.strip().splitlines()[-1])
+    assert result["red"] > 300  # the red cube, and its reflection, in the window
+    assert result["captures"][1] > result["captures"][0]  # turning the camera recaptured
+    assert result["changed"] > 0.01
