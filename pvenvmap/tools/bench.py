@@ -294,7 +294,13 @@ def proxy_ratios(
         pl.add_mesh(
             ball, scalars="band", cmap=["tomato", "navy"], lighting=False, show_scalar_bar=False
         )
-        options = {"resolution": face, "decimate": decimate, "update": "always"}
+        # the seed's method, as this ratio has always been measured
+        options = {
+            "resolution": face,
+            "decimate": decimate,
+            "update": "always",
+            "method": "spheremap",
+        }
         pl.add_mesh(
             pv.Sphere(radius=1.0, theta_resolution=96, phi_resolution=96),
             dynamic_reflection=options,

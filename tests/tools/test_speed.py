@@ -166,6 +166,14 @@ def test_bench_and_chart_quick_runs_write_their_outputs(tmp_path):
     assert ms["idle"] < ms["live"] < ms["live_x4"]
     assert ms["plain_x4"] < ms["live_x4"]
     assert ms["six_faces"] > 0
+    mirrors = bench.method_ratios(window=(160, 120), face=32, triangles=5_000, repeats=2)
+    for key in (
+        "localized_update_over_cubemap",
+        "localized_idle_over_cubemap_idle",
+        "planar_update_over_one_render",
+    ):
+        assert np.isfinite(mirrors[key]) and mirrors[key] > 0
+    assert mirrors["ms"]["mirror_render"] > 0
     points = chart.run(
         sizes=(32,), scenes=("far",), methods=("spheremap", "cubemap"), window=96, frames=1
     )
