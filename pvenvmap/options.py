@@ -39,7 +39,9 @@ class ReflectionOptions:
         Cube-face edge in pixels.  ``"auto"`` follows the reflector's size on
         screen (half its diameter in pixels, as a power of two from 32 to
         512).  Any size renders, larger than the window too (memory is the
-        limit: 1024-px faces take a 3072x2048 colour and depth atlas).
+        limit: 1024-px faces take a 3072x2048 colour and depth atlas).  For
+        ``"planar"`` it caps the edge of the mirrored view's texture
+        (``"auto"``: the mirror's footprint on screen, at 1:1).
     update : str, default: "auto"
         ``"auto"``: recapture only when something the reflection shows has
         changed; ``"always"``: every frame; ``"once"``: first frame only;
