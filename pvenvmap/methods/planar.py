@@ -12,10 +12,7 @@ plain lit surface.
 
 from __future__ import annotations
 
-import contextlib
-import ctypes
 import dataclasses
-import functools
 import math
 from typing import TYPE_CHECKING, ClassVar
 
@@ -27,7 +24,12 @@ from ..render import surface_shader
 from ..render import vtk_classes as vtk
 from ..render.actor_data import mapper_input, matrix_to_numpy, world_surface
 from ..render.cube_capture import detach_props
-from ..render.framebuffers import RenderTarget, saved_framebuffers, virtual_window
+from ..render.framebuffers import (
+    RenderTarget,
+    mirrored_winding,
+    saved_framebuffers,
+    virtual_window,
+)
 from ..render.surface_shader import ShaderVariant
 from .base import CaptureJob
 from .registry import register
@@ -47,36 +49,6 @@ if TYPE_CHECKING:
 
 MAX_EDGE = 4096
 """Largest mirror texture edge (pixels)."""
-
-_GL_CW, _GL_CCW = 0x0900, 0x0901
-
-
-@functools.cache
-def _gl_front_face():
-    for name in ("libOpenGL.so.0", "libGL.so.1"):
-        try:
-            function = ctypes.CDLL(name).glFrontFace
-        except (OSError, AttributeError):
-            continue
-        function.argtypes = [ctypes.c_uint]
-        return function
-    return None
-
-
-@contextlib.contextmanager
-def _mirrored_winding():
-    # The reflection reverses every triangle's winding; VTK's two-sided
-    # lighting reads gl_FrontFacing, so front faces must be clockwise while
-    # the mirrored view draws (VTK itself never sets glFrontFace).
-    front_face = _gl_front_face()
-    if front_face is not None:
-        front_face(_GL_CW)
-    try:
-        yield
-    finally:
-        if front_face is not None:
-            front_face(_GL_CCW)
-
 
 _VERTEX_DEC = "//VTK::Light::Dec\nout vec4 pvenvmapMirrorVSOutput;\n"
 _VERTEX_IMPL = "//VTK::Light::Impl\n  pvenvmapMirrorVSOutput = pvenvmapMCToMirror * vertexMC;\n"
@@ -264,7 +236,7 @@ class PlanarMethod(ShadedMethod):
         with (
             saved_framebuffers(self.window),
             virtual_window(self.window, *size) as virtual,
-            _mirrored_winding(),
+            mirrored_winding(),
         ):
             ren.SetViewport(0.0, 0.0, size[0] / virtual[0], size[1] / virtual[1])
             self.target.bind_for_drawing()

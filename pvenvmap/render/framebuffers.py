@@ -31,15 +31,44 @@ GL_COLOR_BUFFER_BIT = 0x4000
 
 
 @functools.cache
-def _gl_get_error():
-    for name in ("libOpenGL.so.0", "libGL.so.1"):
+def gl_function(name: str, restype=None, argtypes=()):
+    """An OpenGL entry point VTK does not wrap, from the system's GL library (ctypes).
+
+    Returns
+    -------
+    ctypes function or None
+        ``None`` where no GL library (libOpenGL.so.0, libGL.so.1) has it.
+    """
+    for library in ("libOpenGL.so.0", "libGL.so.1"):
         try:
-            function = ctypes.CDLL(name).glGetError
+            function = getattr(ctypes.CDLL(library), name)
         except (OSError, AttributeError):
             continue
-        function.restype = ctypes.c_uint
+        function.restype = restype
+        function.argtypes = list(argtypes)
         return function
-    raise RuntimeError("no OpenGL library to ask glGetError from (libOpenGL.so.0 or libGL.so.1)")
+    return None
+
+
+GL_CW, GL_CCW = 0x0900, 0x0901
+
+
+@contextlib.contextmanager
+def mirrored_winding():
+    """Front faces clockwise while a mirrored view draws.
+
+    A reflection in the view matrix reverses every triangle's winding, and
+    VTK's two-sided lighting reads ``gl_FrontFacing``; VTK itself never sets
+    ``glFrontFace``, so it is set here and put back.
+    """
+    front_face = gl_function("glFrontFace", argtypes=(ctypes.c_uint,))
+    if front_face is not None:
+        front_face(GL_CW)
+    try:
+        yield
+    finally:
+        if front_face is not None:
+            front_face(GL_CCW)
 
 
 def gl_errors(render_window: vtkRenderWindow) -> list[int]:
@@ -47,10 +76,15 @@ def gl_errors(render_window: vtkRenderWindow) -> list[int]:
 
     For tests and the soak benchmark: VTK's release builds do not check.
     """
+    get_error = gl_function("glGetError", restype=ctypes.c_uint)
+    if get_error is None:
+        raise RuntimeError(
+            "no OpenGL library to ask glGetError from (libOpenGL.so.0 or libGL.so.1)"
+        )
     render_window.MakeCurrent()
     codes = []
     for _ in range(16):  # glGetError reports one error flag per call
-        code = _gl_get_error()()
+        code = get_error()
         if code == 0:
             break
         codes.append(int(code))
