@@ -12,7 +12,7 @@ import numpy as np
 
 from ..geometry import cube
 from ..render import surface_shader
-from ..render.framebuffers import QuadCopier, RenderTarget, saved_framebuffers
+from ..render.framebuffers import QuadCopier, RenderTarget
 from .base import CaptureJob
 from .cube_faces import CubeFacesMethod
 from .registry import register
@@ -159,8 +159,7 @@ class CubeMapMethod(ShadedMethod, CubeFacesMethod):
     def finish(self, job: CaptureJob) -> None:
         atlas = self.capture.atlas
         self.map_target.ensure_size(*atlas.size)
-        with saved_framebuffers(self.window):
-            self._copier.copy(atlas, self.map_target, (0, 0, *atlas.size))
+        self._copier.copy(atlas, self.map_target, (0, 0, *atlas.size))
 
     def release(self) -> None:
         super().release()

@@ -32,7 +32,7 @@ from ..geometry.sizing import clipping_range
 from ..render import surface_shader
 from ..render.cube_capture import CubeCapture
 from ..render.distance_pass import DECODE_GLSL, DistancePass
-from ..render.framebuffers import RenderTarget, saved_framebuffers
+from ..render.framebuffers import RenderTarget
 from .base import CaptureJob
 from .cubemap import CubeMapMethod, cube_lookup_glsl
 from .registry import register
@@ -307,8 +307,7 @@ class LocalizedMethod(CubeMapMethod):
         uniforms.SetUniformf("pvenvmapReflectivity", float(self.options.reflectivity))
         atlas = self.self_capture.atlas
         self.self_map.ensure_size(*atlas.size)
-        with saved_framebuffers(self.window):
-            self._copier.copy(atlas, self.self_map, (0, 0, *atlas.size))
+        self._copier.copy(atlas, self.self_map, (0, 0, *atlas.size))
         self.self_distance.run(atlas, *clip)
         self._self_far = float(clip[1])
 

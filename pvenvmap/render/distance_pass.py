@@ -3,7 +3,7 @@
 A distance-corrected lookup (:mod:`pvenvmap.methods.localized`) needs, for
 every atlas texel, how far from the capture point the surface it shows
 lies.  The atlas's depth buffer holds that, non-linearly; one drawn pass
-(like :class:`~pvenvmap.render.framebuffers.QuadCopier`) linearises it to
+(a :class:`~pvenvmap.render.framebuffers.QuadPass`) linearises it to
 the eye depth along each face's axis and packs it into the 24 bits of an
 RGB8 texel, so the map lives in an ordinary colour target that is sampled
 nearest (a blend of two depths is no depth).  The far plane (nothing
@@ -15,17 +15,10 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from . import vtk_classes as vtk
-from .framebuffers import GL_BLEND, GL_DEPTH_TEST, GL_SCISSOR_TEST, RenderTarget
+from .framebuffers import QuadPass, RenderTarget
 
 if TYPE_CHECKING:
     from vtkmodules.vtkRenderingCore import vtkRenderWindow
-
-_VERTEX_SHADER = """//VTK::System::Dec
-in vec4 vertexMC;
-in vec2 tcoordMC;
-out vec2 sourceCoord;
-void main() { sourceCoord = tcoordMC; gl_Position = vertexMC; }
-"""
 
 _FRAGMENT_SHADER = """//VTK::System::Dec
 //VTK::Output::Dec
@@ -58,9 +51,6 @@ float pvenvmapDecodeDepth(vec3 texel)
 }
 """
 
-_QUAD = [-1.0, -1.0, 0.0, 1.0, -1.0, 0.0, 1.0, 1.0, 0.0, -1.0, 1.0, 0.0]
-_QUAD_TCOORDS = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0]
-
 
 class DistancePass:
     """Linearise an atlas's depth into a packed, nearest-sampled distance map.
@@ -71,9 +61,7 @@ class DistancePass:
     """
 
     def __init__(self, render_window: vtkRenderWindow) -> None:
-        self._window = render_window
-        self._program = None
-        self._vao = vtk.vtkOpenGLVertexArrayObject()
+        self._pass = QuadPass(render_window, _FRAGMENT_SHADER)
         self.target = RenderTarget(render_window, depth=False)
 
     def run(self, atlas: RenderTarget, near: float, far: float) -> None:
@@ -84,32 +72,16 @@ class DistancePass:
             texture.SetMinificationFilter(vtk.vtkTextureObject.Nearest)
             texture.SetMagnificationFilter(vtk.vtkTextureObject.Nearest)
             self.target.texture.InterpolateOff()
-        state = self._window.GetState()
-        cache = self._window.GetShaderCache()
-        state.PushFramebufferBindings()
-        state.Push()
-        try:
-            if self._program is None:
-                self._program = cache.ReadyShaderProgram(_VERTEX_SHADER, _FRAGMENT_SHADER, "")
-            else:
-                cache.ReadyShaderProgram(self._program)
-            for cap in (GL_SCISSOR_TEST, GL_DEPTH_TEST, GL_BLEND):
-                state.vtkglDisable(cap)
-            self.target.bind_for_drawing()
-            state.vtkglViewport(0, 0, *atlas.size)
-            depth = atlas.fbo.GetDepthAttachmentAsTextureObject()
-            depth.Activate()
-            self._program.SetUniformi("depthTexture", depth.GetTextureUnit())
-            self._program.SetUniformf("nearPlane", float(near))
-            self._program.SetUniformf("farPlane", float(far))
-            vtk.vtkOpenGLRenderUtilities.RenderQuad(_QUAD, _QUAD_TCOORDS, self._program, self._vao)
-            depth.Deactivate()
-        finally:
-            state.Pop()
-            state.PopFramebufferBindings()
+        self._pass.draw(
+            self.target,
+            (0, 0, *atlas.size),
+            atlas.fbo.GetDepthAttachmentAsTextureObject(),
+            "depthTexture",
+            nearPlane=near,
+            farPlane=far,
+        )
 
     def release(self) -> None:
         """Free the map and the vertex array (the program belongs to the window's cache)."""
-        self._vao.ReleaseGraphicsResources()
-        self._program = None
+        self._pass.release()
         self.target.release()

@@ -222,7 +222,7 @@ def saved_framebuffers(render_window: vtkRenderWindow):
         state.PopFramebufferBindings()
 
 
-_COPY_VERTEX_SHADER = """//VTK::System::Dec
+_QUAD_VERTEX_SHADER = """//VTK::System::Dec
 in vec4 vertexMC;
 in vec2 tcoordMC;
 out vec2 sourceCoord;
@@ -240,14 +240,70 @@ _QUAD = [-1.0, -1.0, 0.0, 1.0, -1.0, 0.0, 1.0, 1.0, 0.0, -1.0, 1.0, 0.0]
 _QUAD_TCOORDS = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0]
 
 
-class QuadCopier:
+class QuadPass:
+    """One quad drawn with a small fragment program over a rectangle of a target.
+
+    The fragment program reads ``in vec2 sourceCoord`` (0 to 1 over the
+    quad) and one texture.  Used for drawn copies (:class:`QuadCopier`) and
+    the distance map (:mod:`pvenvmap.render.distance_pass`).
+
+    Parameters
+    ----------
+    render_window : vtkOpenGLRenderWindow
+    fragment_shader : str
+    """
+
+    def __init__(self, render_window: vtkRenderWindow, fragment_shader: str) -> None:
+        self._window = render_window
+        self._fragment_shader = fragment_shader
+        self._program = None
+        self._vao = vtk.vtkOpenGLVertexArrayObject()
+
+    def draw(self, destination: RenderTarget, rect, texture, sampler: str, **floats: float) -> None:
+        """Draw into ``rect`` (``(x0, y0, width, height)`` px) of ``destination``.
+
+        ``texture`` (a ``vtkTextureObject``) is bound to the uniform ``sampler``;
+        ``floats`` are set as float uniforms.
+        """
+        state = self._window.GetState()
+        cache = self._window.GetShaderCache()
+        state.PushFramebufferBindings()
+        state.Push()  # enables, viewport, scissor: VTK's renderers expect theirs back
+        try:
+            if self._program is None:
+                self._program = cache.ReadyShaderProgram(
+                    _QUAD_VERTEX_SHADER, self._fragment_shader, ""
+                )
+            else:
+                cache.ReadyShaderProgram(self._program)
+            for cap in (GL_SCISSOR_TEST, GL_DEPTH_TEST, GL_BLEND):
+                state.vtkglDisable(cap)
+            destination.bind_for_drawing()
+            state.vtkglViewport(*(int(v) for v in rect))
+            texture.Activate()
+            self._program.SetUniformi(sampler, texture.GetTextureUnit())
+            for name, value in floats.items():
+                self._program.SetUniformf(name, float(value))
+            vtk.vtkOpenGLRenderUtilities.RenderQuad(_QUAD, _QUAD_TCOORDS, self._program, self._vao)
+            texture.Deactivate()
+        finally:
+            state.Pop()
+            state.PopFramebufferBindings()
+
+    def release(self) -> None:
+        """Free the vertex array (the program belongs to the window's cache)."""
+        self._vao.ReleaseGraphicsResources()
+        self._program = None
+
+
+class QuadCopier(QuadPass):
     """Copy a target's whole colour texture into a rectangle of another, as a draw.
 
     ``glBlitFramebuffer`` would do the same, but Mesa's llvmpipe turns a
     same-format blit into a CPU copy that first waits for every queued draw;
     drawn, the copy joins the queue and the CPU moves on (docs/performance.md,
     "Measured choices").  Faces render in place; this copies the atlas to the
-    cube-map method's display texture.
+    cube-map methods' display textures.
 
     Parameters
     ----------
@@ -255,35 +311,13 @@ class QuadCopier:
     """
 
     def __init__(self, render_window: vtkRenderWindow) -> None:
-        self._window = render_window
-        self._program = None
-        self._vao = vtk.vtkOpenGLVertexArrayObject()
+        super().__init__(render_window, _COPY_FRAGMENT_SHADER)
 
     def copy(self, source: RenderTarget, destination: RenderTarget, destination_rect) -> None:
         """Draw ``source`` into ``destination_rect`` (``(x0, y0, width, height)`` px)."""
-        state = self._window.GetState()
-        cache = self._window.GetShaderCache()
-        state.Push()  # enables, viewport, scissor: VTK's renderers expect theirs back
-        try:
-            if self._program is None:
-                self._program = cache.ReadyShaderProgram(
-                    _COPY_VERTEX_SHADER, _COPY_FRAGMENT_SHADER, ""
-                )
-            else:
-                cache.ReadyShaderProgram(self._program)
-            for cap in (GL_SCISSOR_TEST, GL_DEPTH_TEST, GL_BLEND):
-                state.vtkglDisable(cap)
-            destination.bind_for_drawing()
-            state.vtkglViewport(*(int(v) for v in destination_rect))
-            texture = source.fbo.GetColorAttachmentAsTextureObject(0)
-            texture.Activate()
-            self._program.SetUniformi("source", texture.GetTextureUnit())
-            vtk.vtkOpenGLRenderUtilities.RenderQuad(_QUAD, _QUAD_TCOORDS, self._program, self._vao)
-            texture.Deactivate()
-        finally:
-            state.Pop()
-
-    def release(self) -> None:
-        """Free the vertex array (the program belongs to the window's cache)."""
-        self._vao.ReleaseGraphicsResources()
-        self._program = None
+        self.draw(
+            destination,
+            destination_rect,
+            source.fbo.GetColorAttachmentAsTextureObject(0),
+            "source",
+        )
