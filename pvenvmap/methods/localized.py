@@ -210,6 +210,7 @@ class LocalizedMethod(CubeMapMethod):
     name: ClassVar[str] = "localized"
     parallax: ClassVar[bool] = True
     exact_for: ClassVar[frozenset[str]] = frozenset({"near", "concave"})
+    uniforms: ClassVar[tuple[str, ...]] = _UNIFORMS
 
     def __init__(self, renderer: vtkRenderer, actor: vtkActor, options: ReflectionOptions) -> None:
         super().__init__(renderer, actor, options)
@@ -336,9 +337,6 @@ class LocalizedMethod(CubeMapMethod):
         return out
 
     def release(self) -> None:
-        uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
-        for name in _UNIFORMS:
-            uniforms.RemoveUniform(name)
         prop = self.actor.GetProperty()
         for name in (DISTANCE_TEXTURE, SELF_TEXTURE, SELF_DISTANCE_TEXTURE):
             prop.RemoveTexture(name)

@@ -83,6 +83,7 @@ class PlanarMethod(ShadedMethod):
     parallax: ClassVar[bool] = True
     flat_only: ClassVar[bool] = True
     exact_for: ClassVar[frozenset[str]] = frozenset({"near"})
+    uniforms: ClassVar[tuple[str, ...]] = ("pvenvmapMCToMirror",)
 
     def __init__(self, renderer: vtkRenderer, actor: vtkActor, options: ReflectionOptions) -> None:
         super().__init__(renderer, actor, options)

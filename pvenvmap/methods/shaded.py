@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
@@ -25,6 +25,9 @@ class ShadedMethod(Method):
     point or facet normals, edges) follows the actor and is reinstalled when
     it changes.
     """
+
+    uniforms: ClassVar[tuple[str, ...]] = ()
+    """The method's own custom uniforms (beyond the shared ones), removed with its shader."""
 
     def __init__(self, renderer: vtkRenderer, actor: vtkActor, options: ReflectionOptions) -> None:
         super().__init__(renderer, actor, options)
@@ -104,5 +107,12 @@ class ShadedMethod(Method):
         if self._code is not None:
             surface_shader.uninstall(self.actor, self._code)
             self._code = None
+        shader_property = self.actor.GetShaderProperty()
+        for stage in (
+            shader_property.GetVertexCustomUniforms(),
+            shader_property.GetFragmentCustomUniforms(),
+        ):
+            for name in self.uniforms:
+                stage.RemoveUniform(name)
         self.actor.GetProperty().RemoveTexture(surface_shader.TEXTURE_NAME)
         super().release()

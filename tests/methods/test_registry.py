@@ -119,3 +119,19 @@ def test_the_shared_reflection_asks_its_method_not_which_it_is(make_plotter):
         assert reflection.view_dependent is methods.get(name).view_dependent
     views = [methods.get(n).view_dependent for n in pvenvmap.METHODS]
     assert views == [True, True, False, False, True, False]
+
+
+@pytest.mark.parametrize(
+    ("name", "mesh"),
+    [(m, pv.Sphere()) for m in methods.ENVIRONMENT_METHODS] + [("planar", pv.Plane())],
+)
+def test_removing_a_reflection_leaves_no_shader_code_or_uniform_behind(make_plotter, name, mesh):
+    pl = make_plotter()
+    pl.add_mesh(pv.Cube(center=(3, 0, 1)), color="red")
+    actor = pl.add_mesh(mesh, dynamic_reflection={"method": name})
+    pl.screenshot()
+    pl.remove_actor(actor)
+    shader = actor.GetShaderProperty()
+    assert shader.GetNumberOfShaderReplacements() == 0
+    assert shader.GetVertexCustomUniforms().GetNumberOfUniforms() == 0
+    assert shader.GetFragmentCustomUniforms().GetNumberOfUniforms() == 0
