@@ -110,22 +110,13 @@ class SceneChecks:
         self.actor = actor
         self.warned: set[str] = set()
         self.solved: frozenset[str] = frozenset()
+        """Warning causes the reflection's method gets right (``Method.exact_for``)."""
         self.self_seen = 0.0
         self._shape = ShapeCheck()
 
-    def check_scene(
-        self,
-        props: Sequence[vtkProp3D],
-        centroid: np.ndarray,
-        radius: float,
-        *,
-        solved: frozenset[str] = frozenset(),
-    ) -> None:
-        """Warn where the scene around the reflector defeats an environment map.
-
-        ``solved`` names the causes the reflection's method gets right.
-        """
-        self.solved = solved
+    def check_scene(self, props: Sequence[vtkProp3D], centroid: np.ndarray, radius: float) -> None:
+        """Warn where the scene around the reflector defeats an environment map (unless the
+        reflection's method gets it right: :attr:`solved`)."""
         near = shape.NEAR_RATIO * radius
         ratio = np.inf
         for prop in props:

@@ -104,11 +104,9 @@ class DynamicReflection:
         # it is added (its warning then points at the add_mesh line) and
         # again whenever its shape changes; "auto" needs its answer first.
         self.checks.check_shape_if_changed(data, warn=False)
-        method_class = methods.get(self._choose(data))
+        method_class = methods.get(self._choose(data, scene_props(renderer, exclude=(actor,))))
         method_class.check(actor, data, options)
-        self.method: Method = method_class(renderer, actor, options)
-        self.method.install(data)
-        self.checks.solved = self.method.exact_for
+        self.method: Method = self._install(method_class, data)
         self.captures = 0
         self.proxies = ProxyCache()
         self._key = None
@@ -124,16 +122,11 @@ class DynamicReflection:
         self.checks.warn_shape()
 
     # -- which method ----------------------------------------------------------------
-    def _choose(self, data: vtkDataSet) -> str:
+    def _choose(self, data: vtkDataSet, props: Sequence[vtkProp3D]) -> str:
         """The method's name: the option's, or under ``"auto"`` the one chosen now."""
         if self.options.method != auto.AUTO:
             return self.options.method
-        props = scene_props(self.renderer, exclude=(self.actor,))
-        key = (
-            self.actor.GetMTime(),
-            data.GetMTime(),
-            tuple((id(p), p.GetRedrawMTime(), p.GetVisibility()) for p in props),
-        )
+        key = (self.actor.GetMTime(), data.GetMTime(), _props_state(props))
         if key != self._choice_key or self.choice is None:
             self._choice_key = key
             self.choice = auto.choose(
@@ -151,17 +144,21 @@ class DynamicReflection:
             return f"method={self.options.method!r} was asked for"
         return self.choice.reason
 
-    def _switch_method_if_chosen(self, data: vtkDataSet) -> None:
-        name = self._choose(data)
+    def _install(self, method_class: type[Method], data: vtkDataSet) -> Method:
+        method = method_class(self.renderer, self.actor, self.options)
+        method.install(data)
+        self.checks.solved = method.exact_for  # no warning for what the method gets right
+        return method
+
+    def _switch_method_if_chosen(self, data: vtkDataSet, props: Sequence[vtkProp3D]) -> None:
+        name = self._choose(data, props)
         if name == self.method.name:
             return
         method_class = methods.get(name)
         method_class.check(self.actor, data, self.options)
         self.method.release()
-        self.method = method_class(self.renderer, self.actor, self.options)
-        self.method.install(data)
+        self.method = self._install(method_class, data)
         self.method.prepare(self.renderer.GetBackground())  # drawn this very frame
-        self.checks.solved = self.method.exact_for
         self._pending_views = []
         self._requested = True
         self._map_frame = np.eye(3)
@@ -242,7 +239,7 @@ class DynamicReflection:
         eye_to_world: np.ndarray,
         face_size,
     ):
-        scene = tuple((id(p), p.GetRedrawMTime(), p.GetVisibility()) for p in props)
+        scene = _props_state(props)
         # World-space light parameters, not MTimes: VTK touches camera lights
         # every frame.  A headlight moves with the camera, so it does change
         # what the environment looks like.
@@ -300,9 +297,9 @@ class DynamicReflection:
             # waits for the mesh to be refilled (its data change recaptures).
             self.face_view(eye_to_world)
             return
-        self._switch_method_if_chosen(data)
-        self.method.update_shading(data)
         props = scene_props(self.renderer, exclude=(self.actor,))
+        self._switch_method_if_chosen(data, props)
+        self.method.update_shading(data)
         face_size = self.next_face_size()
         lights = world_lights(self.renderer)  # once a frame: the key and the capture share it
         key = self._scene_key(props, lights, eye_to_world, face_size)
@@ -310,9 +307,7 @@ class DynamicReflection:
         if not self._pending_views and self._wants_capture(key):
             if key != self._checked_key:  # "always" recaptures; the checks need not repeat
                 self._checked_key = key
-                self.checks.check_scene(
-                    props, self.centroid(), self._radius(), solved=self.method.exact_for
-                )
+                self.checks.check_scene(props, self.centroid(), self._radius())
             self.checks.check_shape_if_changed(data)
             self._pending_views = list(range(self.method.views))
             self._pending_frame = eye_to_world if self.view_dependent else np.eye(3)
@@ -415,6 +410,11 @@ class DynamicReflection:
         """Undo everything: shaders, textures, GL resources."""
         self.method.release()
         self.proxies.clear()
+
+
+def _props_state(props: Sequence[vtkProp3D]) -> tuple:
+    """What of each prop a capture shows, as a key: which, its redraw time, its visibility."""
+    return tuple((id(p), p.GetRedrawMTime(), p.GetVisibility()) for p in props)
 
 
 def check_reflector(actor: Any):
