@@ -62,15 +62,17 @@ _FRAGMENT_LOOKUP = """
 """
 
 
-def mirror_plane(actor: vtkActor) -> tuple[np.ndarray, np.ndarray, float]:
-    """World-space plane of a reflector: ``(center, normal, deviation)``.
+def mirror_plane(actor: vtkActor) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
+    """World-space plane of a reflector: ``(center, normal, deviation, points)``.
 
     The normal agrees with the mesh's normals (the mirror's reflective
-    side); ``deviation`` is the flatness (:func:`pvenvmap.geometry.mirror.fit_plane`).
+    side); ``deviation`` is the flatness (:func:`pvenvmap.geometry.mirror.fit_plane`);
+    ``points`` are the surface's world points.
     """
     surface = world_surface(actor)
     center, normal, deviation = mirror.fit_plane(surface.points)
-    return center, mirror.orient_normal(normal, surface.point_data["Normals"]), deviation
+    normal = mirror.orient_normal(normal, surface.point_data["Normals"])
+    return center, normal, deviation, np.asarray(surface.points)
 
 
 @register
@@ -109,7 +111,7 @@ class PlanarMethod(ShadedMethod):
     def check(cls, actor: vtkActor, data: vtkDataSet, options: ReflectionOptions) -> None:
         super().check(actor, data, options)
         try:
-            _, _, deviation = mirror_plane(actor)
+            deviation = mirror_plane(actor)[2]
         except ValueError as error:
             raise ValueError(f"method 'planar' needs a flat reflector: {error}") from None
         if deviation > mirror.FLAT_TOLERANCE:
@@ -175,10 +177,8 @@ class PlanarMethod(ShadedMethod):
         data = mapper_input(self.actor)
         key = (self.actor.GetMTime(), data.GetMTime() if data is not None else None)
         if key != self._plane_key:
-            surface = world_surface(self.actor)
-            center, normal, _ = mirror.fit_plane(surface.points)
-            normal = mirror.orient_normal(normal, surface.point_data["Normals"])
-            self._plane, self._plane_key = (center, normal, _outline(surface.points)), key
+            center, normal, _, points = mirror_plane(self.actor)
+            self._plane, self._plane_key = (center, normal, _outline(points)), key
         return self._plane
 
     def render_views(self, job: CaptureJob, views: list[int]) -> None:
