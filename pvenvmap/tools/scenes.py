@@ -90,8 +90,8 @@ def add_demo_scene(
             "orchid",
         ),
     ]
-    for mesh, color in objects:
-        plotter.add_mesh(mesh, color=color, smooth_shading=True)
+    for shape, color in objects:
+        plotter.add_mesh(shape, color=color, smooth_shading=True)
     plotter.set_background("#87a8d0")
     if mesh is None:
         mesh = pv.Sphere(radius=1.2, theta_resolution=96, phi_resolution=96)

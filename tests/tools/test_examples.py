@@ -75,3 +75,20 @@ def test_the_demo_takes_a_mesh_from_a_path(tmp_path):
         cwd=tmp_path,
     )
     assert "wrote" in out and imageio.imread(tmp_path / "d.png").std() > 20
+
+
+def test_the_demo_scene_mirrors_its_sphere_or_the_mesh_it_is_given(make_plotter):
+    import pyvista as pv
+
+    from pvenvmap.tools.scenes import add_demo_scene
+
+    pl = make_plotter()
+    mirror = add_demo_scene(pl)
+    assert (
+        mirror.mapper.dataset.n_points
+        == pv.Sphere(radius=1.2, theta_resolution=96, phi_resolution=96).n_points
+    )
+    assert len(pl.reflections) == 1  # the torus and the other objects stay plain
+    blob = pv.Icosphere(nsub=2)
+    pl2 = make_plotter()
+    assert add_demo_scene(pl2, mesh=blob).mapper.dataset.n_points == blob.n_points
