@@ -172,8 +172,10 @@ def test_bench_and_chart_quick_runs_write_their_outputs(tmp_path):
         "localized_idle_over_cubemap_idle",
         "planar_update_over_one_render",
     ):
-        assert np.isfinite(mirrors[key]) and mirrors[key] > 0
-    assert mirrors["ms"]["mirror_render"] > 0
+        # one or two rounds of tiny frames: a difference of two frames can come
+        # out negative, as the frame ratios above can; finite is what holds
+        assert np.isfinite(mirrors[key])
+    assert all(ms > 0 for ms in mirrors["ms"].values())
     points = chart.run(
         sizes=(32,), scenes=("far",), methods=("spheremap", "cubemap"), window=96, frames=1
     )
