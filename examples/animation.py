@@ -1,4 +1,10 @@
-"""A mirror that moves through a colour-mapped scene, saved as a GIF and a movie.
+"""
+A moving mirror, as a GIF and a movie
+=====================================
+
+A mirror that moves through a colour-mapped scene, saved as a GIF and a movie.
+
+Run it as::
 
     python examples/animation.py [--gif PATH] [--movie PATH] [--frames N] [--quick]
 
@@ -22,6 +28,9 @@ from tqdm import tqdm
 import pvenvmap  # noqa: F401  (enables dynamic_reflection=)
 
 
+CAMERA = [(9.0, -7.0, 5.0), (0.0, 0.0, 0.8), (0.0, 0.0, 1.0)]
+
+
 def scene(pl: pv.Plotter) -> pv.Actor:
     """Colour-mapped columns on a floor; returns the mirror."""
     pl.set_background("#1d2230")
@@ -39,7 +48,9 @@ def scene(pl: pv.Plotter) -> pv.Actor:
 
 
 def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        description="A mirror moving through a colour-mapped scene, saved as a GIF and a movie."
+    )
     parser.add_argument("--gif", default="animation.gif")
     parser.add_argument("--movie", default="animation.mp4")
     parser.add_argument("--frames", type=int, default=72)
@@ -50,7 +61,7 @@ def main(argv=None) -> None:
     for path, opener in ((args.gif, "open_gif"), (args.movie, "open_movie")):
         pl = pv.Plotter(off_screen=True, window_size=size)
         mirror = scene(pl)
-        pl.camera_position = [(9.0, -7.0, 5.0), (0.0, 0.0, 0.8), (0.0, 0.0, 1.0)]
+        pl.camera_position = CAMERA
         getattr(pl, opener)(path)
         for i in tqdm(range(frames), desc=path, unit="frame"):
             t = 2 * math.pi * i / frames

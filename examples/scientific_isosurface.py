@@ -1,4 +1,10 @@
-"""A reflective isosurface among colour-mapped slices of the same field.
+"""
+A reflective isosurface
+=======================
+
+A reflective isosurface among colour-mapped slices of the same field.
+
+Run it as::
 
     python examples/scientific_isosurface.py [--output PATH] [--quick] [--plain]
 
@@ -61,14 +67,15 @@ def build(*, quick: bool, plain: bool) -> pv.Plotter:
 
 
 def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        description="A reflective isosurface among colour-mapped slices of the same field."
+    )
     parser.add_argument("--output", default="scientific_isosurface.png")
     parser.add_argument("--quick", action="store_true", help="a small grid and window")
     parser.add_argument("--plain", action="store_true", help="no reflection, for comparison")
     args = parser.parse_args(argv)
     pl = build(quick=args.quick, plain=args.plain)
-    pl.screenshot(args.output)
-    pl.close()
+    pl.show(screenshot=args.output)  # renders, saves and closes
     print("wrote", args.output)
 
 

@@ -1,13 +1,13 @@
 """The reflection methods, one class per module, registered by name.
 
-================== ==========================================================
-``spheremap``      the seed's three stages, looked up per fragment
-``spheremap_vertex`` the seed's per-vertex texgen
-``cubemap``        the six faces looked up per fragment; view-independent
-``pbr_static``     the baseline: VTK's PBR environment, captured once
-``planar``         an exact mirror for a flat reflector: the mirrored view
-``localized``      a distance-corrected cube map: near objects in the right place
-================== ==========================================================
+======================== ==========================================================
+``spheremap``            the seed's three stages, looked up per fragment
+``spheremap_vertex``     the seed's per-vertex texgen
+``cubemap``              the six faces looked up per fragment; view-independent
+``pbr_static``           the baseline: VTK's PBR environment, captured once
+``planar``               an exact mirror for a flat reflector: the mirrored view
+``localized``            a distance-corrected cube map: near objects in the right place
+======================== ==========================================================
 
 A new method is a :class:`Method` subclass in its own module, registered
 with :func:`register`; nothing else changes.
