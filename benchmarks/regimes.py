@@ -9,11 +9,13 @@ all methods.
 from __future__ import annotations
 
 import os
+import sys
 import warnings
 
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
 import numpy as np
+from tqdm import tqdm
 
 import pvenvmap
 from pvenvmap.diagnostics import ReflectionAccuracyWarning
@@ -32,7 +34,7 @@ METHODS = pvenvmap.methods.ENVIRONMENT_METHODS
 
 def main():
     rows = {m: {} for m in METHODS}
-    for m in METHODS:
+    for m in tqdm(METHODS, desc="regimes", unit="method", file=sys.stderr):
         a = measure.angular_errors(method=m, resolution=256, window=400)
         rows[m]["rim p99 (0-30 / 150-180 deg)"] = (
             f"{a['angular_p99_by_band'][0]:.2f} / {a['angular_p99_by_band'][-1]:.2f} deg"

@@ -27,6 +27,7 @@ os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
 import numpy as np
 import pyvista as pv
+from tqdm import tqdm
 
 import pvenvmap
 from pvenvmap.render.framebuffers import gl_errors
@@ -65,7 +66,7 @@ def run(frames: int) -> dict:
         before = _rss_mb()
         errors = 0
         start = time.perf_counter()
-        for i in range(frames):
+        for i in tqdm(range(frames), desc=phase, unit="frame", file=sys.stderr):
             if phase == "still":
                 ball.position = (np.sin(i / 20.0), 0.0, 0.0)
                 box.orientation = (0.0, 0.0, i % 360)

@@ -27,7 +27,6 @@ from tqdm import tqdm
 
 import pvenvmap  # noqa: F401  (enables dynamic_reflection=)
 
-
 CAMERA = [(9.0, -7.0, 5.0), (0.0, 0.0, 0.8), (0.0, 0.0, 1.0)]
 
 

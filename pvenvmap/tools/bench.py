@@ -316,7 +316,9 @@ def proxy_ratios(
     }
     try:
         times = {name: [] for name in plotters}
-        for _ in range(repeats):
+        from tqdm import tqdm
+
+        for _ in tqdm(range(repeats), desc="proxy ratios", unit="round", file=sys.stderr):
             for name, pl in plotters.items():
                 times[name].append(_six_bare_faces(pl))
         psnr = {}
@@ -368,7 +370,9 @@ def cold_start(*, repeats: int = 5) -> dict:
         "print(time.perf_counter() - t)"
     )
     samples = {"pyvista": [], "pvenvmap": [], "plain": [], "reflective": []}
-    for _ in range(repeats):
+    from tqdm import tqdm
+
+    for _ in tqdm(range(repeats), desc="cold starts", unit="round", file=sys.stderr):
         samples["pyvista"].append(run(imp.format("")))
         samples["pvenvmap"].append(run(imp.format(", pvenvmap")))
         samples["plain"].append(run(first.format("")))
