@@ -122,7 +122,7 @@ class SceneChecks:
         for prop in props:
             if shape.bounds_distance(centroid, prop.GetBounds()) >= near:
                 continue
-            ratio = min(ratio, _surface_distance(prop, centroid) / radius)
+            ratio = min(ratio, actor_data.surface_distance(prop, centroid) / radius)
         if ratio < shape.NEAR_RATIO:
             self.warn_once(
                 "near",
@@ -268,22 +268,3 @@ def _sampled_points_and_normals(data: vtkDataSet, sample: ArrayLike):
         return None, None
     points = vtk_to_numpy(data.GetPoints().GetData())
     return points[sample].astype(float), vtk_to_numpy(normals)[sample].astype(float)
-
-
-def _surface_distance(prop: vtkProp3D, point: ArrayLike) -> float:
-    """Distance from a world point to an actor's surface (vtkCellLocator)."""
-    from .render import vtk_classes as vtk
-
-    data = prop.GetMapper().GetInput() if prop.IsA("vtkActor") and prop.GetMapper() else None
-    if data is None or data.GetNumberOfCells() == 0:
-        return shape.bounds_distance(point, prop.GetBounds())
-    matrix = actor_data.matrix_to_numpy(prop.GetMatrix())
-    inverse = np.linalg.inv(matrix)
-    local = inverse[:3, :3] @ np.asarray(point, float) + inverse[:3, 3]
-    locator = vtk.vtkCellLocator()
-    locator.SetDataSet(data)
-    locator.BuildLocator()
-    closest = [0.0, 0.0, 0.0]
-    locator.FindClosestPoint(list(local), closest, vtk.mutable(0), vtk.mutable(0), vtk.mutable(0.0))
-    world = matrix[:3, :3] @ np.asarray(closest) + matrix[:3, 3]
-    return float(np.linalg.norm(world - point))

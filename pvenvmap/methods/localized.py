@@ -28,8 +28,10 @@ from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
+from ..geometry.shape import bounds_distance
 from ..geometry.sizing import clipping_range
 from ..render import surface_shader
+from ..render.actor_data import front_culled_copy, surface_distance
 from ..render.cube_capture import CubeCapture
 from ..render.distance_pass import DECODE_GLSL, DistancePass
 from ..render.framebuffers import RenderTarget
@@ -47,6 +49,9 @@ if TYPE_CHECKING:
 DISTANCE_TEXTURE = "pvenvmapDistance"
 SELF_TEXTURE = "pvenvmapSelfTexture"
 SELF_DISTANCE_TEXTURE = "pvenvmapSelfDistance"
+BACK_TEXTURE = "pvenvmapBackTexture"
+BACK_DISTANCE_TEXTURE = "pvenvmapBackDistance"
+SHELL_DISTANCE_TEXTURE = "pvenvmapShellDistance"
 _UNIFORMS = (
     "pvenvmapEyeOrigin",
     "pvenvmapFar",
@@ -55,10 +60,16 @@ _UNIFORMS = (
     "pvenvmapSelfLayer",
     "pvenvmapSelfFar",
     "pvenvmapWriteNormal",
+    "pvenvmapBackLayer",
+    "pvenvmapBackFar",
+    "pvenvmapShellFar",
 )
 
 LINEAR_STEPS = 12
 """Linear search steps along each reflected ray."""
+
+BACK_STEPS = 8
+"""Linear search steps through the background layer, from where the ray went hidden."""
 
 SECANT_STEPS = 5
 """Secant refinements of a crossing."""
@@ -69,6 +80,14 @@ before meeting that layer counts."""
 
 BOUNCES = 4
 """Reflections followed off the reflector's own surface (then black, as the truth does)."""
+
+BACK_RATIO = 4.0
+"""Objects nearer than this many reflector radii (surface distance) are left out of the
+background layer, which holds what they hide from the capture point; their far sides
+(front faces culled) make the shell layer's depths."""
+
+BACK_DIVISOR = 4
+"""The background and shell layers' faces are this many times coarser than the main faces."""
 
 HIT_TOLERANCE = 0.04
 """A refined crossing is a hit when its gap is under this fraction of its depth
@@ -101,12 +120,54 @@ float pvenvmapRefine(sampler2D distances, float far, vec3 origin, vec3 r, float 
   beyond = hi;
   return mid;
 }}
+bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D backDistances,
+                       sampler2D shellDistances, vec3 origin, vec3 r, out vec3 colour)
+{{
+  // The ray has gone behind a near object as the capture point sees it.  While it is
+  // also in front of that object's far side (the shell layer) it is inside the object,
+  // and meets its hidden side; once it is beyond both, what it meets is in the
+  // background layer (the scene without the near objects).
+  vec2 uv;
+  float previousT = 0.0;
+  float previousGap = pvenvmapGap(backDistances, pvenvmapBackFar, origin, uv);
+  if (previousGap >= 0.0) return false;
+  for (int i = 0; i <= {BACK_STEPS}; ++i)
+  {{
+    float s = 0.995 * float(i) / {float(BACK_STEPS)};
+    float t = 0.5 * pvenvmapSearch * s / (1.0 - s);
+    vec3 x = origin + t * r;
+    if (i < 3)
+    {{
+      // Inside or beyond is settled near the entry; later steps only search.
+      float shell = pvenvmapGap(shellDistances, pvenvmapShellFar, x, uv);
+      if (shell > -1e29 && shell < 0.0 && pvenvmapGap(distances, pvenvmapFar, x, uv) >= 0.0)
+      {{
+        return false;  // inside a near object: its hidden side
+      }}
+    }}
+    float gap = pvenvmapGap(backDistances, pvenvmapBackFar, x, uv);
+    if (gap >= 0.0)
+    {{
+      float gapMid, beyond;
+      float at = pvenvmapRefine(backDistances, pvenvmapBackFar, origin, r, previousT, t,
+                                previousGap, gap, gapMid, beyond);
+      vec3 hit = origin + at * r;
+      if (abs(gapMid) > {HIT_TOLERANCE} * length(hit)) return false;
+      colour = texture(backColours, pvenvmapCubeMap(hit)).rgb;
+      return true;
+    }}
+    previousT = t;
+    previousGap = gap;
+  }}
+  return false;
+}}
 vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours,
                    sampler2D selfDistances, vec3 origin, vec3 r, bool withSelf,
-                   out bool selfHit, out vec3 hitPoint, out vec3 hitNormal)
+                   out bool selfHit, out bool hidden, out vec3 hitPoint, out vec3 hitNormal)
 {{
   vec2 uv;
   selfHit = false;
+  hidden = false;
   float previousT = 0.0;
   float previousGap = pvenvmapGap(distances, pvenvmapFar, origin, uv);
   // The reflector's own surface, captured as a second layer (its positions
@@ -166,28 +227,40 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
       return texture(colours, pvenvmapCubeMap(hit)).rgb;
     }}
     // A depth discontinuity: the ray passed behind a surface the capture
-    // point sees, and what it hits is hidden from there.  The hidden side
-    // most likely belongs to that occluder: show its colour.
+    // point sees, and what it hits is hidden from there.  The caller looks
+    // behind near objects (the background layer); failing that, the hidden
+    // side most likely belongs to the occluder: its colour is returned.
+    hidden = true;
+    hitPoint = hit;
     return texture(colours, pvenvmapCubeMap(origin + beyond * r)).rgb;
   }}
   return texture(colours, pvenvmapCubeMap(r)).rgb;
 }}
 vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfColours,
-                       sampler2D selfDistances, vec3 origin, vec3 r)
+                       sampler2D selfDistances, sampler2D backColours, sampler2D backDistances,
+                       sampler2D shellDistances, vec3 origin, vec3 r)
 {{
-  bool selfHit;
-  vec3 hit, n;
+  bool selfHit, hidden;
+  vec3 hit, n, colour = vec3(0.0);
   bool withSelf = pvenvmapSelfLayer == 1;
   for (int bounce = 0; bounce < {BOUNCES}; ++bounce)
   {{
-    vec3 colour = pvenvmapTrace(colours, distances, selfColours, selfDistances, origin, r,
-                                withSelf, selfHit, hit, n);
-    if (!selfHit) return colour;
+    colour = pvenvmapTrace(colours, distances, selfColours, selfDistances, origin, r,
+                           withSelf, selfHit, hidden, hit, n);
+    if (hidden || !selfHit) break;
     // The ray met the reflector itself: bounce off the normal the layer holds.
     r = reflect(r, n);
     origin = hit + pvenvmapBias * sign(dot(r, n)) * n;
   }}
-  return vec3(0.0);  // out of bounces, as a chain of mirrors fades
+  if (selfHit) return vec3(0.0);  // out of bounces, as a chain of mirrors fades
+  // Behind a near object: the background layer, searched once, outside the loop.
+  vec3 behind;
+  if (hidden && pvenvmapBackLayer == 1
+      && pvenvmapTraceBack(distances, backColours, backDistances, shellDistances, hit, r, behind))
+  {{
+    return behind;
+  }}
+  return colour;
 }}
 """
 
@@ -221,6 +294,16 @@ class LocalizedMethod(CubeMapMethod):
         self.self_map = RenderTarget(self.window, depth=False)
         self.self_distance = DistancePass(self.window)
         self.self_layer = False
+        # The scene without the objects near the reflector, coarser: what they hide.
+        self.back_capture = CubeCapture(self.window)
+        self.back_map = RenderTarget(self.window, depth=False)
+        self.back_distance = DistancePass(self.window)
+        self.shell_capture = CubeCapture(self.window)
+        self.shell_distance = DistancePass(self.window)
+        self.back_layer = False
+        self._back_far = 1.0
+        self._shell_far = 1.0
+        self._twins: dict[int, tuple] = {}
         self._far = 1.0
         self._self_far = 1.0
         self._centre = np.zeros(3)
@@ -232,7 +315,8 @@ class LocalizedMethod(CubeMapMethod):
         shade = surface_shader.shade(
             "(pvenvmapWriteNormal == 1 ? 0.5 + 0.5 * pvenvmapN : "
             "pvenvmapLocalized(pvenvmapTexture, pvenvmapDistance, pvenvmapSelfTexture, "
-            "pvenvmapSelfDistance, pvenvmapOrigin, pvenvmapR))",
+            "pvenvmapSelfDistance, pvenvmapBackTexture, pvenvmapBackDistance, "
+            "pvenvmapShellDistance, pvenvmapOrigin, pvenvmapR))",
             variant,
         )
         return [
@@ -257,6 +341,9 @@ class LocalizedMethod(CubeMapMethod):
         prop.SetTexture(DISTANCE_TEXTURE, self.distance.target.texture)
         prop.SetTexture(SELF_TEXTURE, self.self_map.texture)
         prop.SetTexture(SELF_DISTANCE_TEXTURE, self.self_distance.target.texture)
+        prop.SetTexture(BACK_TEXTURE, self.back_map.texture)
+        prop.SetTexture(BACK_DISTANCE_TEXTURE, self.back_distance.target.texture)
+        prop.SetTexture(SHELL_DISTANCE_TEXTURE, self.shell_distance.target.texture)
         # VTK declares a custom uniform only once it has a value.
         self._set_search_uniforms(np.zeros(3))
         self.actor.GetShaderProperty().GetFragmentCustomUniforms().SetUniformi(
@@ -265,7 +352,14 @@ class LocalizedMethod(CubeMapMethod):
 
     def prepare(self, background) -> None:
         super().prepare(background)
-        for target in (self.distance.target, self.self_distance.target, self.self_map):
+        for target in (
+            self.distance.target,
+            self.self_distance.target,
+            self.self_map,
+            self.back_distance.target,
+            self.back_map,
+            self.shell_distance.target,
+        ):
             if target.size == (0, 0):
                 target.ensure_size(1, 1)
                 target.clear((1.0, 1.0, 1.0))  # the sentinel: nothing captured
@@ -281,6 +375,71 @@ class LocalizedMethod(CubeMapMethod):
         self.self_layer = job.concave
         if self.self_layer:
             self._capture_self(job)
+        self._capture_background(job)
+
+    def _capture_background(self, job: CaptureJob) -> None:
+        """What the objects near the reflector hide: the background and shell layers.
+
+        The background layer is the scene without the near objects; the shell layer holds
+        the depths of their far sides (front faces culled, as the centre sees them).  A ray
+        that passes behind a near object is inside it while it is in front of its shell,
+        and meets what the background layer holds once it is beyond.
+        """
+        near = BACK_RATIO * self._radius
+        far, shells = [], []
+        for prop in job.props:
+            close = bounds_distance(job.centroid, prop.GetBounds()) < near and (
+                surface_distance(prop, job.centroid) < near
+            )
+            if not close:
+                far.append(prop)
+            elif prop.IsA("vtkActor"):
+                shells.append(self._twin(prop))
+        kept = {id(twin) for twin in shells}
+        self._twins = {k: v for k, v in self._twins.items() if id(v[1]) in kept}
+        self.back_layer = bool(far) and len(far) < len(job.props)
+        if not self.back_layer:
+            return
+        # The main faces' field of view, so that one direction-to-texel mapping serves all.
+        scale = self.capture_scale(job.face_size)
+        size = max(job.face_size // BACK_DIVISOR, 16)
+        layers = (
+            (far, self.back_capture, self.back_distance),
+            (shells, self.shell_capture, self.shell_distance),
+        )
+        fars = []
+        for props, capture, distance in layers:
+            if not props:
+                distance.target.ensure_size(1, 1)
+                distance.target.clear((1.0, 1.0, 1.0))
+                fars.append(1.0)
+                continue
+            clip = clipping_range(job.centroid, [p.GetBounds() for p in props], scale=scale)
+            capture.capture(
+                props=props,
+                lights=job.lights,
+                background=job.background,
+                centroid=job.centroid,
+                frames=self.frames(job.map_frame),
+                face_size=size,
+                scale=scale,
+                clip=clip,
+                before_face=job.before_view,
+            )
+            distance.run(capture.atlas, *clip)
+            fars.append(float(clip[1]))
+        self._back_far, self._shell_far = fars
+        atlas = self.back_capture.atlas
+        self.back_map.ensure_size(*atlas.size)
+        self._copier.copy(atlas, self.back_map, (0, 0, *atlas.size))
+
+    def _twin(self, actor: vtkActor) -> vtkActor:
+        """The actor's front-culled copy, made again when the actor changes."""
+        entry = self._twins.get(id(actor))
+        if entry is None or entry[0] is not actor or entry[2] != actor.GetMTime():
+            entry = (actor, front_culled_copy(actor), actor.GetMTime())
+            self._twins[id(actor)] = entry
+        return entry[1]
 
     def _capture_self(self, job: CaptureJob) -> None:
         """The reflector alone, its normals drawn, from its centre into the layer."""
@@ -327,6 +486,9 @@ class LocalizedMethod(CubeMapMethod):
         uniforms.SetUniformf("pvenvmapBias", 1e-4 * self._radius)
         uniforms.SetUniformi("pvenvmapSelfLayer", int(self.self_layer))
         uniforms.SetUniformf("pvenvmapSelfFar", self._self_far)
+        uniforms.SetUniformi("pvenvmapBackLayer", int(self.back_layer))
+        uniforms.SetUniformf("pvenvmapBackFar", self._back_far)
+        uniforms.SetUniformf("pvenvmapShellFar", self._shell_far)
 
     def images(self) -> dict[str, np.ndarray]:
         out = super().images()
@@ -334,14 +496,29 @@ class LocalizedMethod(CubeMapMethod):
             out["distance"] = self.distance.target.read_rgb()
         if self.self_layer and self.self_map.size != (1, 1):
             out["self_normals"] = self.self_map.read_rgb()
+        if self.back_layer and self.back_map.size != (1, 1):
+            out["background"] = self.back_map.read_rgb()
         return out
 
     def release(self) -> None:
         prop = self.actor.GetProperty()
-        for name in (DISTANCE_TEXTURE, SELF_TEXTURE, SELF_DISTANCE_TEXTURE):
+        for name in (
+            DISTANCE_TEXTURE,
+            SELF_TEXTURE,
+            SELF_DISTANCE_TEXTURE,
+            BACK_TEXTURE,
+            BACK_DISTANCE_TEXTURE,
+            SHELL_DISTANCE_TEXTURE,
+        ):
             prop.RemoveTexture(name)
         self.distance.release()
         self.self_distance.release()
         self.self_capture.release()
         self.self_map.release()
+        self.back_distance.release()
+        self.back_capture.release()
+        self.back_map.release()
+        self.shell_capture.release()
+        self.shell_distance.release()
+        self._twins = {}
         super().release()

@@ -11,7 +11,7 @@ if TYPE_CHECKING:
     from numpy.typing import ArrayLike
     from vtkmodules.vtkCommonDataModel import vtkDataSet
     from vtkmodules.vtkCommonMath import vtkMatrix4x4
-    from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer, vtkRenderWindow
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkProp3D, vtkRenderer, vtkRenderWindow
 
 
 def matrix_to_numpy(matrix: vtkMatrix4x4) -> np.ndarray:
@@ -151,3 +151,61 @@ def world_points(actor: vtkActor) -> np.ndarray:
     points = vtk_to_numpy(data.GetPoints().GetData()).astype(float)
     matrix = matrix_to_numpy(actor.GetMatrix())
     return points @ matrix[:3, :3].T + matrix[:3, 3]
+
+
+def surface_distance(prop: vtkProp3D, point: ArrayLike) -> float:
+    """Distance from a world point to an actor's surface (vtkCellLocator).
+
+    Parameters
+    ----------
+    prop : vtkProp3D
+    point : (3,) float
+        A world point.
+
+    Returns
+    -------
+    float
+        World units; the distance to the prop's bounds where it has no cells to search.
+    """
+    from ..geometry import shape
+    from . import vtk_classes as vtk
+
+    data = prop.GetMapper().GetInput() if prop.IsA("vtkActor") and prop.GetMapper() else None
+    if data is None or data.GetNumberOfCells() == 0:
+        return shape.bounds_distance(point, prop.GetBounds())
+    matrix = matrix_to_numpy(prop.GetMatrix())
+    inverse = np.linalg.inv(matrix)
+    local = inverse[:3, :3] @ np.asarray(point, float) + inverse[:3, 3]
+    locator = vtk.vtkCellLocator()
+    locator.SetDataSet(data)
+    locator.BuildLocator()
+    closest = [0.0, 0.0, 0.0]
+    locator.FindClosestPoint(list(local), closest, vtk.mutable(0), vtk.mutable(0), vtk.mutable(0.0))
+    world = matrix[:3, :3] @ np.asarray(closest) + matrix[:3, 3]
+    return float(np.linalg.norm(world - point))
+
+
+def front_culled_copy(actor: vtkActor) -> vtkActor:
+    """An actor drawing what ``actor`` draws, its front faces culled: its far side only.
+
+    It shares the mapper (and so the GPU buffers) and the texture; the property is a copy,
+    so the user's actor and its modification time are left alone.
+
+    Parameters
+    ----------
+    actor : vtkActor
+
+    Returns
+    -------
+    vtkActor
+    """
+    from . import vtk_classes as vtk
+
+    twin = vtk.vtkActor()
+    twin.ShallowCopy(actor)
+    prop = vtk.vtkProperty()
+    prop.DeepCopy(actor.GetProperty())
+    prop.FrontfaceCullingOn()
+    prop.BackfaceCullingOff()
+    twin.SetProperty(prop)
+    return twin

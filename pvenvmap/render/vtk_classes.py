@@ -16,6 +16,7 @@ from vtkmodules.vtkRenderingCore import (
     vtkLight,
     vtkPolyDataMapper,
     vtkProp3D,
+    vtkProperty,
     vtkRenderer,
     vtkTexture,
 )
@@ -49,6 +50,7 @@ __all__ = [
     "vtkPolyData",
     "vtkPolyDataMapper",
     "vtkProp3D",
+    "vtkProperty",
     "vtkQuadricClustering",
     "vtkRenderer",
     "vtkTexture",

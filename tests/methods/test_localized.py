@@ -14,7 +14,8 @@ from pvenvmap.tools import regimes
     [
         # measured at 128-px faces in a 160-px window: cubemap / localized
         ("far", 27.0, 0.02, 6.0),  # 21.0 dB, 2.4% / 29.6 dB, 1.1%
-        ("near", 17.5, 0.085, 2.5),  # 14.9 dB, 9.8% / 18.5 dB, 7.4%
+        # near: 18.5 dB, 7.4% before the background and shell layers
+        ("near", 22.0, 0.03, 7.0),  # 14.9 dB, 9.8% / 23.2 dB, 2.2%
         ("concave", 13.5, 0.12, 9.0),  # 3.0 dB, 84% / 14.6 dB, 7.8%
     ],
 )
@@ -48,3 +49,23 @@ def test_turning_the_camera_does_not_recapture(make_plotter, frame):
     frame(pl)
     assert reflection.captures == 1
     assert set(reflection.images()) >= {"atlas", "distance"}
+
+
+def test_only_objects_near_the_mirror_make_the_layers_behind_them(make_plotter, frame):
+    """What a near object hides is captured (its far side, what lies behind); far scenes pay
+    nothing for it."""
+    pl = make_plotter(lighting="none")
+    far_cube = pv.Cube(center=(8, 0, 0), x_length=4, y_length=4, z_length=4)
+    pl.add_mesh(far_cube, color="red", lighting=False)
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection={"method": "localized", "resolution": 64})
+    frame(pl)
+    reflection = pl.reflections[actor]
+    assert "background" not in reflection.images()
+    pl.add_mesh(pv.Plane(center=(0, 0, -1.1), i_size=4, j_size=4), color="gray", lighting=False)
+    frame(pl)
+    background = reflection.images()["background"]
+    assert background.shape == (2 * 16, 3 * 16, 3)  # a quarter of the faces' edge
+    # The floor is left out of it: the red cube still shows, and nothing grey does.
+    grey = np.all(np.abs(background.astype(int) - 128) < 8, axis=-1)
+    red = (background[..., 0] > 200) & (background[..., 1] < 60)
+    assert red.any() and not grey.any()
