@@ -31,7 +31,7 @@ import numpy as np
 from ..geometry.shape import bounds_distance
 from ..geometry.sizing import clipping_range
 from ..render import surface_shader
-from ..render.actor_data import front_culled_copy, surface_distance
+from ..render.actor_data import far_side_actor, surface_distance
 from ..render.cube_capture import CubeCapture
 from ..render.distance_pass import DECODE_GLSL, DistancePass
 from ..render.framebuffers import RenderTarget
@@ -303,7 +303,8 @@ class LocalizedMethod(CubeMapMethod):
         self.back_layer = False
         self._back_far = 1.0
         self._shell_far = 1.0
-        self._twins: dict[int, tuple] = {}
+        # id(actor) -> (actor, its far-side stand-in or None, the change key it was made at)
+        self._far_sides: dict[int, tuple] = {}
         self._far = 1.0
         self._self_far = 1.0
         self._centre = np.zeros(3)
@@ -393,10 +394,14 @@ class LocalizedMethod(CubeMapMethod):
             )
             if not close:
                 far.append(prop)
-            elif prop.IsA("vtkActor"):
-                shells.append(self._twin(prop))
-        kept = {id(twin) for twin in shells}
-        self._twins = {k: v for k, v in self._twins.items() if id(v[1]) in kept}
+            elif prop.IsA("vtkActor") and (shell := self._far_side(prop)) is not None:
+                shells.append(shell)
+        kept = {id(shell) for shell in shells}
+        for key, (_, shell, _) in list(self._far_sides.items()):
+            if shell is None or id(shell) not in kept:
+                if shell is not None:
+                    shell.ReleaseGraphicsResources(self.window)
+                del self._far_sides[key]
         self.back_layer = bool(far) and len(far) < len(job.props)
         if not self.back_layer:
             return
@@ -433,12 +438,17 @@ class LocalizedMethod(CubeMapMethod):
         self.back_map.ensure_size(*atlas.size)
         self._copier.copy(atlas, self.back_map, (0, 0, *atlas.size))
 
-    def _twin(self, actor: vtkActor) -> vtkActor:
-        """The actor's front-culled copy, made again when the actor changes."""
-        entry = self._twins.get(id(actor))
-        if entry is None or entry[0] is not actor or entry[2] != actor.GetMTime():
-            entry = (actor, front_culled_copy(actor), actor.GetMTime())
-            self._twins[id(actor)] = entry
+    def _far_side(self, actor: vtkActor) -> vtkActor | None:
+        """The actor's depth-only far side, made again when the actor or its data change."""
+        mapper = actor.GetMapper()
+        data = mapper.GetInputDataObject(0, 0) if mapper is not None else None
+        key = (actor.GetMTime(), data.GetMTime() if data is not None else None)
+        entry = self._far_sides.get(id(actor))
+        if entry is None or entry[0] is not actor or entry[2] != key:
+            if entry is not None and entry[1] is not None:
+                entry[1].ReleaseGraphicsResources(self.window)
+            entry = (actor, far_side_actor(actor), key)
+            self._far_sides[id(actor)] = entry
         return entry[1]
 
     def _capture_self(self, job: CaptureJob) -> None:
@@ -520,5 +530,8 @@ class LocalizedMethod(CubeMapMethod):
         self.back_map.release()
         self.shell_capture.release()
         self.shell_distance.release()
-        self._twins = {}
+        for _, shell, _ in self._far_sides.values():
+            if shell is not None:
+                shell.ReleaseGraphicsResources(self.window)
+        self._far_sides = {}
         super().release()

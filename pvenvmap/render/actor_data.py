@@ -185,11 +185,12 @@ def surface_distance(prop: vtkProp3D, point: ArrayLike) -> float:
     return float(np.linalg.norm(world - point))
 
 
-def front_culled_copy(actor: vtkActor) -> vtkActor:
-    """An actor drawing what ``actor`` draws, its front faces culled: its far side only.
+def far_side_actor(actor: vtkActor) -> vtkActor | None:
+    """A depth-only stand-in for ``actor``: its surface in world space, front faces culled.
 
-    It shares the mapper (and so the GPU buffers) and the texture; the property is a copy,
-    so the user's actor and its modification time are left alone.
+    Drawn from a point outside the surface, it shows the surface's far side.  It has its
+    own mapper, property and buffers: nothing of the user's actor (its shaders, textures or
+    modification time) is shared or touched.  Free it with ``ReleaseGraphicsResources``.
 
     Parameters
     ----------
@@ -197,15 +198,34 @@ def front_culled_copy(actor: vtkActor) -> vtkActor:
 
     Returns
     -------
-    vtkActor
+    vtkActor or None
+        None when the actor draws no single data set with cells.
     """
     from . import vtk_classes as vtk
 
-    twin = vtk.vtkActor()
-    twin.ShallowCopy(actor)
-    prop = vtk.vtkProperty()
-    prop.DeepCopy(actor.GetProperty())
+    # The mapper's current input, not mapper_input(): updating the pipeline here would
+    # touch the actor's redraw time, and so recapture the map on the next frame.
+    mapper = actor.GetMapper()
+    data = mapper.GetInputDataObject(0, 0) if mapper is not None else None
+    if data is None or not data.IsA("vtkDataSet") or data.GetNumberOfCells() == 0:
+        return None
+    # A deep copy: filters fed the data set itself, or a shallow copy of it sharing its
+    # arrays, touch its modification time (and so would recapture every map showing it).
+    source = data.NewInstance()
+    source.DeepCopy(data)
+    surface = pv.wrap(source)
+    if not isinstance(surface, pv.PolyData):
+        surface = surface.extract_surface()
+    surface = surface.triangulate()  # strips too
+    if surface.n_cells == 0:
+        return None
+    surface = pv.PolyData(surface.points, faces=surface.faces)
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputData(surface.transform(matrix_to_numpy(actor.GetMatrix()), inplace=False))
+    mapper.ScalarVisibilityOff()
+    stand_in = vtk.vtkActor()
+    stand_in.SetMapper(mapper)
+    prop = stand_in.GetProperty()
     prop.FrontfaceCullingOn()
-    prop.BackfaceCullingOff()
-    twin.SetProperty(prop)
-    return twin
+    prop.LightingOff()
+    return stand_in

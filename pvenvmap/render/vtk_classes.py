@@ -16,7 +16,6 @@ from vtkmodules.vtkRenderingCore import (
     vtkLight,
     vtkPolyDataMapper,
     vtkProp3D,
-    vtkProperty,
     vtkRenderer,
     vtkTexture,
 )
@@ -50,7 +49,6 @@ __all__ = [
     "vtkPolyData",
     "vtkPolyDataMapper",
     "vtkProp3D",
-    "vtkProperty",
     "vtkQuadricClustering",
     "vtkRenderer",
     "vtkTexture",
