@@ -35,6 +35,7 @@ from ..render.actor_data import far_side_actor, surface_distance
 from ..render.cube_capture import CubeCapture
 from ..render.distance_pass import DECODE_GLSL, DistancePass
 from ..render.framebuffers import RenderTarget
+from ..render.proxies import ProxyCache
 from .base import CaptureJob
 from .cubemap import CubeMapMethod, cube_lookup_glsl
 from .registry import register
@@ -305,6 +306,8 @@ class LocalizedMethod(CubeMapMethod):
         self._shell_far = 1.0
         # id(actor) -> (actor, its far-side stand-in or None, the change key it was made at)
         self._far_sides: dict[int, tuple] = {}
+        self._back_proxies = ProxyCache()  # the background drawn at its own, coarser detail
+        self._distances: dict[int, tuple] = {}  # id(prop) -> (prop, change key, distance)
         self._far = 1.0
         self._self_far = 1.0
         self._centre = np.zeros(3)
@@ -390,12 +393,14 @@ class LocalizedMethod(CubeMapMethod):
         far, shells = [], []
         for prop in job.props:
             close = bounds_distance(job.centroid, prop.GetBounds()) < near and (
-                surface_distance(prop, job.centroid) < near
+                self._surface_distance(prop, job.centroid) < near
             )
             if not close:
                 far.append(prop)
             elif prop.IsA("vtkActor") and (shell := self._far_side(prop)) is not None:
                 shells.append(shell)
+        present = {id(prop) for prop in job.props}
+        self._distances = {k: v for k, v in self._distances.items() if k in present}
         kept = {id(shell) for shell in shells}
         for key, (_, shell, _) in list(self._far_sides.items()):
             if shell is None or id(shell) not in kept:
@@ -408,6 +413,8 @@ class LocalizedMethod(CubeMapMethod):
         # The main faces' field of view, so that one direction-to-texel mapping serves all.
         scale = self.capture_scale(job.face_size)
         size = max(job.face_size // BACK_DIVISOR, 16)
+        if self.options.decimate:
+            far = self._back_proxies.select(far, job.centroid, size)
         layers = (
             (far, self.back_capture, self.back_distance),
             (shells, self.shell_capture, self.shell_distance),
@@ -434,9 +441,21 @@ class LocalizedMethod(CubeMapMethod):
             distance.run(capture.atlas, *clip)
             fars.append(float(clip[1]))
         self._back_far, self._shell_far = fars
-        atlas = self.back_capture.atlas
-        self.back_map.ensure_size(*atlas.size)
-        self._copier.copy(atlas, self.back_map, (0, 0, *atlas.size))
+        if far:
+            atlas = self.back_capture.atlas
+            self.back_map.ensure_size(*atlas.size)
+            self._copier.copy(atlas, self.back_map, (0, 0, *atlas.size))
+
+    def _surface_distance(self, prop, centroid: np.ndarray) -> float:
+        """:func:`surface_distance`, kept while the prop, its data and the centroid stay."""
+        mapper = prop.GetMapper() if prop.IsA("vtkActor") else None
+        data = mapper.GetInputDataObject(0, 0) if mapper is not None else None
+        key = (prop.GetMTime(), data.GetMTime() if data is not None else None, tuple(centroid))
+        entry = self._distances.get(id(prop))
+        if entry is None or entry[0] is not prop or entry[1] != key:
+            entry = (prop, key, surface_distance(prop, centroid))
+            self._distances[id(prop)] = entry
+        return entry[2]
 
     def _far_side(self, actor: vtkActor) -> vtkActor | None:
         """The actor's depth-only far side, made again when the actor or its data change."""
@@ -534,4 +553,6 @@ class LocalizedMethod(CubeMapMethod):
             if shell is not None:
                 shell.ReleaseGraphicsResources(self.window)
         self._far_sides = {}
+        self._back_proxies.clear()
+        self._distances = {}
         super().release()

@@ -39,6 +39,26 @@ def test_scientific_isosurface_reflects_its_slices(tmp_path):
     assert changed_fraction(live, plain) > 0.03  # the surface shows the slices, not its grey
 
 
+def test_seed_stages_draws_each_stage(tmp_path):
+    out = tmp_path / "stages.png"
+    run(EXAMPLES / "seed_stages.py", "--quick", "--output", out, cwd=tmp_path)
+    figure = imageio.imread(out)[..., :3]
+    assert figure.shape[1] > 3 * figure.shape[0]  # four panels side by side
+    quarters = np.array_split(figure, 4, axis=1)
+    assert all(q.std() > 20 for q in quarters)  # none blank
+
+
+def test_reflective_scene_writes_its_image_and_orbit(tmp_path):
+    png, gif = tmp_path / "r.png", tmp_path / "r.gif"
+    out = run(
+        EXAMPLES / "reflective_scene.py", "--quick", "--output", png, "--gif", gif, cwd=tmp_path
+    )
+    assert "method: localized" in out  # the floor is near: auto follows rays from the surface
+    frames = imageio.mimread(gif)
+    assert len(frames) == 8 and imageio.imread(png).shape == (240, 320, 3)
+    assert changed_fraction(frames[0][..., :3], frames[4][..., :3]) > 0.05
+
+
 def test_animation_writes_a_gif_and_a_movie_whose_reflection_moves(tmp_path):
     gif, movie = tmp_path / "a.gif", tmp_path / "a.mp4"
     run(EXAMPLES / "animation.py", "--quick", "--gif", gif, "--movie", movie, cwd=tmp_path)
