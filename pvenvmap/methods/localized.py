@@ -72,6 +72,9 @@ LINEAR_STEPS = 12
 BACK_STEPS = 8
 """Linear search steps through the background layer, from where the ray went hidden."""
 
+RIM_STEPS = 5
+"""Bisection steps where a search step leaves the reflector's own layer (grazing its rim)."""
+
 SECANT_STEPS = 5
 """Secant refinements of a crossing."""
 
@@ -180,6 +183,8 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
   // nearest-sampled layer is as likely a texel in front as behind.
   bool selfArmed = previousSelf < -{ARM_MARGIN} * length(origin);
   int crossed = 0;  // 1: the environment, 2: the reflector itself
+  bool jumped = false, leftSelf = false;
+  float jumpLo = 0.0, jumpHi = 0.0, jumpGap = 0.0, rimLo = 0.0, rimHi = 0.0, rimGap = 0.0;
   float t = 0.0, gap = 0.0;
   if (previousGap < 0.0)
   {{
@@ -193,13 +198,64 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
       {{
         gap = pvenvmapGap(selfDistances, pvenvmapSelfFar, origin + t * r, uv);
         if (selfArmed && gap >= 0.0) {{ crossed = 2; break; }}
+        if (selfArmed && !leftSelf && gap < -1e29 && previousSelf > -1e29)
+        {{
+          // The step left the layer's silhouette (the rim of a bowl): a ray that grazes
+          // it may have met it just before.  Looked into after the loop.
+          leftSelf = true;
+          rimLo = previousT;
+          rimHi = t;
+          rimGap = previousSelf;
+        }}
         selfArmed = selfArmed || gap < -{ARM_MARGIN} * length(origin + t * r);
         previousSelf = gap;
       }}
       gap = pvenvmapGap(distances, pvenvmapFar, origin + t * r, uv);
       if (gap >= 0.0) {{ crossed = 1; break; }}
+      if (!jumped && previousGap > previousT - t && gap < previousGap - (t - previousT))
+      {{
+        // The ray was within a step of the captured surface, which then jumped away (a
+        // near object's edge): grazing it, the ray may have met it in between.  Looked
+        // into after the loop.
+        jumped = true;
+        jumpLo = previousT;
+        jumpHi = t;
+        jumpGap = previousGap;
+      }}
       previousT = t;
       previousGap = gap;
+    }}
+  }}
+  if (leftSelf && crossed != 2)
+  {{
+    // Bisect for a crossing of the reflector's own layer before its rim.
+    float lo = rimLo, hi = rimHi;
+    for (int k = 0; k < {RIM_STEPS}; ++k)
+    {{
+      float mid = 0.5 * (lo + hi);
+      float g = pvenvmapGap(selfDistances, pvenvmapSelfFar, origin + mid * r, uv);
+      if (g >= 0.0)
+      {{
+        previousT = lo; previousSelf = rimGap; t = mid; gap = g; crossed = 2;
+        break;
+      }}
+      if (g < -1e29) {{ hi = mid; }} else {{ lo = mid; rimGap = g; }}
+    }}
+  }}
+  if (jumped && crossed != 2)
+  {{
+    // Bisect towards the jump for a crossing before the one found (or instead of none).
+    float lo = jumpLo, hi = jumpHi;
+    for (int k = 0; k < {RIM_STEPS}; ++k)
+    {{
+      float mid = 0.5 * (lo + hi);
+      float g = pvenvmapGap(distances, pvenvmapFar, origin + mid * r, uv);
+      if (g >= 0.0)
+      {{
+        previousT = lo; previousGap = jumpGap; t = mid; gap = g; crossed = 1;
+        break;
+      }}
+      if (g < jumpGap - (mid - lo)) {{ hi = mid; }} else {{ lo = mid; jumpGap = g; }}
     }}
   }}
   if (crossed == 2)
@@ -243,7 +299,8 @@ vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfCol
 {{
   bool selfHit, hidden;
   vec3 hit, n, colour = vec3(0.0);
-  bool withSelf = pvenvmapSelfLayer == 1;
+  // Constant when a layer is not captured, so the compiler drops its code altogether.
+  bool withSelf = PVENVMAP_SELF_LAYER == 1 && pvenvmapSelfLayer == 1;
   for (int bounce = 0; bounce < {BOUNCES}; ++bounce)
   {{
     colour = pvenvmapTrace(colours, distances, selfColours, selfDistances, origin, r,
@@ -256,7 +313,7 @@ vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfCol
   if (selfHit) return vec3(0.0);  // out of bounces, as a chain of mirrors fades
   // Behind a near object: the background layer, searched once, outside the loop.
   vec3 behind;
-  if (hidden && pvenvmapBackLayer == 1
+  if (hidden && PVENVMAP_BACK_LAYER == 1 && pvenvmapBackLayer == 1
       && pvenvmapTraceBack(distances, backColours, backDistances, shellDistances, hit, r, behind))
   {{
     return behind;
@@ -302,6 +359,7 @@ class LocalizedMethod(CubeMapMethod):
         self.shell_capture = CubeCapture(self.window)
         self.shell_distance = DistancePass(self.window)
         self.back_layer = False
+        self._layers = (False, False)  # the layers the installed shader searches
         self._back_far = 1.0
         self._shell_far = 1.0
         # id(actor) -> (actor, its far-side stand-in or None, the change key it was made at)
@@ -314,7 +372,15 @@ class LocalizedMethod(CubeMapMethod):
         self._radius = 1.0
 
     @classmethod
-    def lookup(cls, variant: ShaderVariant) -> list[tuple[str, str, str]]:
+    def lookup(
+        cls, variant: ShaderVariant, *, self_layer: bool = True, back_layer: bool = True
+    ) -> list[tuple[str, str, str]]:
+        """The search, compiled with the layers that are captured now (the others' code,
+        never taken, would still cost on a software rasterizer)."""
+        layers = (
+            f"#define PVENVMAP_SELF_LAYER {int(self_layer)}\n"
+            f"#define PVENVMAP_BACK_LAYER {int(back_layer)}\n"
+        )
         # While the self layer is captured the reflector writes its normals.
         shade = surface_shader.shade(
             "(pvenvmapWriteNormal == 1 ? 0.5 + 0.5 * pvenvmapN : "
@@ -327,7 +393,7 @@ class LocalizedMethod(CubeMapMethod):
             (
                 "fragment",
                 "//VTK::Light::Dec",
-                "//VTK::Light::Dec\n" + cube_lookup_glsl() + DECODE_GLSL + _SEARCH_GLSL,
+                "//VTK::Light::Dec\n" + layers + cube_lookup_glsl() + DECODE_GLSL + _SEARCH_GLSL,
             ),
             (
                 "fragment",
@@ -380,6 +446,23 @@ class LocalizedMethod(CubeMapMethod):
         if self.self_layer:
             self._capture_self(job)
         self._capture_background(job)
+        if (self.self_layer, self.back_layer) != self._layers:
+            self._layers = (self.self_layer, self.back_layer)
+            self._reinstall()
+
+    def _code_for(self, variant: ShaderVariant) -> list:
+        self_layer, back_layer = self._layers
+        lookup = self.lookup(variant, self_layer=self_layer, back_layer=back_layer)
+        return surface_shader.replacements(variant, lookup)
+
+    def _reinstall(self) -> None:
+        """The shader again, for the layers captured now."""
+        if self._code is None:
+            return
+        code = self._code_for(self._variant)
+        surface_shader.uninstall(self.actor, self._code)
+        surface_shader.install(self.actor, code)
+        self._code = code
 
     def _capture_background(self, job: CaptureJob) -> None:
         """What the objects near the reflector hide: the background and shell layers.
