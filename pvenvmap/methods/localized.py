@@ -38,6 +38,7 @@ from ..render.framebuffers import RenderTarget
 from ..render.proxies import ProxyCache
 from .base import CaptureJob
 from .cubemap import CubeMapMethod, cube_lookup_glsl
+from .localized_glsl import LOCALIZED_IMPL, SEARCH_GLSL
 from .registry import register
 
 if TYPE_CHECKING:
@@ -66,25 +67,6 @@ _UNIFORMS = (
     "pvenvmapShellFar",
 )
 
-LINEAR_STEPS = 12
-"""Linear search steps along each reflected ray."""
-
-BACK_STEPS = 8
-"""Linear search steps through the background layer, from where the ray went hidden."""
-
-RIM_STEPS = 5
-"""Bisection steps where a search step leaves the reflector's own layer (grazing its rim)."""
-
-SECANT_STEPS = 5
-"""Secant refinements of a crossing."""
-
-ARM_MARGIN = 0.02
-"""How far in front of the reflector's own layer (a fraction of the depth) a ray must be
-before meeting that layer counts."""
-
-BOUNCES = 4
-"""Reflections followed off the reflector's own surface (then black, as the truth does)."""
-
 BACK_RATIO = 4.0
 """Objects nearer than this many reflector radii (surface distance) are left out of the
 background layer, which holds what they hide from the capture point; their far sides
@@ -92,246 +74,6 @@ background layer, which holds what they hide from the capture point; their far s
 
 BACK_DIVISOR = 4
 """The background and shell layers' faces are this many times coarser than the main faces."""
-
-HIT_TOLERANCE = 0.04
-"""A refined crossing is a hit when its gap is under this fraction of its depth
-(a depth discontinuity leaves a large gap: the hit is hidden from the centre)."""
-
-# The samplers are parameters: VTK declares them after //VTK::Light::Dec.
-_SEARCH_GLSL = f"""
-float pvenvmapGap(sampler2D distances, float far, vec3 x, out vec2 uv)
-{{
-  // how far x lies beyond the captured surface along its face's axis (< 0: in front)
-  float depth = pvenvmapFaceDepthUV(x, uv);
-  float stored = pvenvmapDecodeDepth(texture(distances, uv).rgb);
-  if (stored >= 0.99999) return -1e30;  // nothing captured there: the background
-  return depth - stored * far;
-}}
-float pvenvmapRefine(sampler2D distances, float far, vec3 origin, vec3 r, float lo, float hi,
-                     float gapLo, float gapHi, out float gapMid, out float beyond)
-{{
-  // secant steps between a point in front of a layer and one behind it
-  vec2 uv;
-  float mid = hi;
-  gapMid = gapHi;
-  for (int k = 0; k < {SECANT_STEPS}; ++k)
-  {{
-    mid = lo + (hi - lo) * gapLo / (gapLo - gapHi);
-    gapMid = pvenvmapGap(distances, far, origin + mid * r, uv);
-    if (gapMid < 0.0) {{ lo = mid; gapLo = gapMid; }}
-    else {{ hi = mid; gapHi = gapMid; }}
-  }}
-  beyond = hi;
-  return mid;
-}}
-bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D backDistances,
-                       sampler2D shellDistances, vec3 origin, vec3 r, out vec3 colour)
-{{
-  // The ray has gone behind a near object as the capture point sees it.  While it is
-  // also in front of that object's far side (the shell layer) it is inside the object,
-  // and meets its hidden side; once it is beyond both, what it meets is in the
-  // background layer (the scene without the near objects).
-  vec2 uv;
-  float previousT = 0.0;
-  float previousGap = pvenvmapGap(backDistances, pvenvmapBackFar, origin, uv);
-  if (previousGap >= 0.0) return false;
-  for (int i = 0; i <= {BACK_STEPS}; ++i)
-  {{
-    float s = 0.995 * float(i) / {float(BACK_STEPS)};
-    float t = 0.5 * pvenvmapSearch * s / (1.0 - s);
-    vec3 x = origin + t * r;
-    if (i < 3)
-    {{
-      // Inside or beyond is settled near the entry; later steps only search.
-      float shell = pvenvmapGap(shellDistances, pvenvmapShellFar, x, uv);
-      if (shell > -1e29 && shell < 0.0 && pvenvmapGap(distances, pvenvmapFar, x, uv) >= 0.0)
-      {{
-        return false;  // inside a near object: its hidden side
-      }}
-    }}
-    float gap = pvenvmapGap(backDistances, pvenvmapBackFar, x, uv);
-    if (gap >= 0.0)
-    {{
-      float gapMid, beyond;
-      float at = pvenvmapRefine(backDistances, pvenvmapBackFar, origin, r, previousT, t,
-                                previousGap, gap, gapMid, beyond);
-      vec3 hit = origin + at * r;
-      if (abs(gapMid) > {HIT_TOLERANCE} * length(hit)) return false;
-      colour = texture(backColours, pvenvmapCubeMap(hit)).rgb;
-      return true;
-    }}
-    previousT = t;
-    previousGap = gap;
-  }}
-  return false;
-}}
-vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours,
-                   sampler2D selfDistances, vec3 origin, vec3 r, bool withSelf,
-                   out bool selfHit, out bool hidden, out vec3 hitPoint, out vec3 hitNormal)
-{{
-  vec2 uv;
-  selfHit = false;
-  hidden = false;
-  float previousT = 0.0;
-  float previousGap = pvenvmapGap(distances, pvenvmapFar, origin, uv);
-  // The reflector's own surface, captured as a second layer (its positions
-  // and normals) when it is concave.  A ray that starts behind that layer
-  // (the outside of a bowl, seen from its centre) only meets it once it has
-  // come out in front.
-  float previousSelf = withSelf ? pvenvmapGap(selfDistances, pvenvmapSelfFar, origin, uv) : -1e30;
-  // "In front" must be clearly so: on the reflector's own surface the
-  // nearest-sampled layer is as likely a texel in front as behind.
-  bool selfArmed = previousSelf < -{ARM_MARGIN} * length(origin);
-  int crossed = 0;  // 1: the environment, 2: the reflector itself
-  bool jumped = false, leftSelf = false;
-  float jumpLo = 0.0, jumpHi = 0.0, jumpGap = 0.0, rimLo = 0.0, rimHi = 0.0, rimGap = 0.0;
-  float t = 0.0, gap = 0.0;
-  if (previousGap < 0.0)
-  {{
-    // The loop only brackets the crossing; refinement follows it, so that
-    // each step stays one or two lookups.
-    for (int i = 1; i <= {LINEAR_STEPS}; ++i)
-    {{
-      float s = 0.995 * float(i) / {float(LINEAR_STEPS)};
-      t = pvenvmapSearch * s / (1.0 - s);
-      if (withSelf)
-      {{
-        gap = pvenvmapGap(selfDistances, pvenvmapSelfFar, origin + t * r, uv);
-        if (selfArmed && gap >= 0.0) {{ crossed = 2; break; }}
-        if (selfArmed && !leftSelf && gap < -1e29 && previousSelf > -1e29)
-        {{
-          // The step left the layer's silhouette (the rim of a bowl): a ray that grazes
-          // it may have met it just before.  Looked into after the loop.
-          leftSelf = true;
-          rimLo = previousT;
-          rimHi = t;
-          rimGap = previousSelf;
-        }}
-        selfArmed = selfArmed || gap < -{ARM_MARGIN} * length(origin + t * r);
-        previousSelf = gap;
-      }}
-      gap = pvenvmapGap(distances, pvenvmapFar, origin + t * r, uv);
-      if (gap >= 0.0) {{ crossed = 1; break; }}
-      if (!jumped && previousGap > previousT - t && gap < previousGap - (t - previousT))
-      {{
-        // The ray was within a step of the captured surface, which then jumped away (a
-        // near object's edge): grazing it, the ray may have met it in between.  Looked
-        // into after the loop.
-        jumped = true;
-        jumpLo = previousT;
-        jumpHi = t;
-        jumpGap = previousGap;
-      }}
-      previousT = t;
-      previousGap = gap;
-    }}
-  }}
-  if (leftSelf && crossed != 2)
-  {{
-    // Bisect for a crossing of the reflector's own layer before its rim.
-    float lo = rimLo, hi = rimHi;
-    for (int k = 0; k < {RIM_STEPS}; ++k)
-    {{
-      float mid = 0.5 * (lo + hi);
-      float g = pvenvmapGap(selfDistances, pvenvmapSelfFar, origin + mid * r, uv);
-      if (g >= 0.0)
-      {{
-        previousT = lo; previousSelf = rimGap; t = mid; gap = g; crossed = 2;
-        break;
-      }}
-      if (g < -1e29) {{ hi = mid; }} else {{ lo = mid; rimGap = g; }}
-    }}
-  }}
-  if (jumped && crossed != 2)
-  {{
-    // Bisect towards the jump for a crossing before the one found (or instead of none).
-    float lo = jumpLo, hi = jumpHi;
-    for (int k = 0; k < {RIM_STEPS}; ++k)
-    {{
-      float mid = 0.5 * (lo + hi);
-      float g = pvenvmapGap(distances, pvenvmapFar, origin + mid * r, uv);
-      if (g >= 0.0)
-      {{
-        previousT = lo; previousGap = jumpGap; t = mid; gap = g; crossed = 1;
-        break;
-      }}
-      if (g < jumpGap - (mid - lo)) {{ hi = mid; }} else {{ lo = mid; jumpGap = g; }}
-    }}
-  }}
-  if (crossed == 2)
-  {{
-    float selfMid, selfBeyond;
-    float at = pvenvmapRefine(selfDistances, pvenvmapSelfFar, origin, r, previousT, t,
-                              previousSelf, gap, selfMid, selfBeyond);
-    vec3 hit = origin + at * r;
-    if (abs(selfMid) <= {HIT_TOLERANCE} * length(hit))
-    {{
-      selfHit = true;
-      hitPoint = hit;
-      hitNormal = normalize(texture(selfColours, pvenvmapCubeMap(hit)).rgb * 2.0 - 1.0);
-      return vec3(0.0);
-    }}
-    return texture(colours, pvenvmapCubeMap(r)).rgb;
-  }}
-  if (crossed == 1)
-  {{
-    float gapMid, beyond;
-    float at = pvenvmapRefine(distances, pvenvmapFar, origin, r, previousT, t,
-                              previousGap, gap, gapMid, beyond);
-    vec3 hit = origin + at * r;
-    if (abs(gapMid) <= {HIT_TOLERANCE} * length(hit))
-    {{
-      return texture(colours, pvenvmapCubeMap(hit)).rgb;
-    }}
-    // A depth discontinuity: the ray passed behind a surface the capture
-    // point sees, and what it hits is hidden from there.  The caller looks
-    // behind near objects (the background layer); failing that, the hidden
-    // side most likely belongs to the occluder: its colour is returned.
-    hidden = true;
-    hitPoint = hit;
-    return texture(colours, pvenvmapCubeMap(origin + beyond * r)).rgb;
-  }}
-  return texture(colours, pvenvmapCubeMap(r)).rgb;
-}}
-vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfColours,
-                       sampler2D selfDistances, sampler2D backColours, sampler2D backDistances,
-                       sampler2D shellDistances, vec3 origin, vec3 r)
-{{
-  bool selfHit, hidden;
-  vec3 hit, n, colour = vec3(0.0);
-  // Constant when a layer is not captured, so the compiler drops its code altogether.
-  bool withSelf = PVENVMAP_SELF_LAYER == 1 && pvenvmapSelfLayer == 1;
-  for (int bounce = 0; bounce < {BOUNCES}; ++bounce)
-  {{
-    colour = pvenvmapTrace(colours, distances, selfColours, selfDistances, origin, r,
-                           withSelf, selfHit, hidden, hit, n);
-    if (hidden || !selfHit) break;
-    // The ray met the reflector itself: bounce off the normal the layer holds.
-    r = reflect(r, n);
-    origin = hit + pvenvmapBias * sign(dot(r, n)) * n;
-  }}
-  if (selfHit) return vec3(0.0);  // out of bounces, as a chain of mirrors fades
-  // Behind a near object: the background layer, searched once, outside the loop.
-  vec3 behind;
-  if (hidden && PVENVMAP_BACK_LAYER == 1 && pvenvmapBackLayer == 1
-      && pvenvmapTraceBack(distances, backColours, backDistances, shellDistances, hit, r, behind))
-  {{
-    return behind;
-  }}
-  return colour;
-}}
-"""
-
-# The start is lifted off the surface on the viewer's side: a mesh whose
-# normals disagree with its winding (some isosurfaces) would otherwise start
-# its rays inside itself.
-_LOCALIZED_IMPL = """
-  vec3 pvenvmapNormalEye = normalize(normalVCVSOutput);
-  if (dot(pvenvmapNormalEye, pvenvmapView) > 0.0) { pvenvmapNormalEye = -pvenvmapNormalEye; }
-  vec3 pvenvmapN = pvenvmapEyeToMap * pvenvmapNormalEye;
-  vec3 pvenvmapOrigin = pvenvmapEyeToMap * vertexVC.xyz + pvenvmapEyeOrigin
-                        + pvenvmapBias * pvenvmapN;
-"""
 
 
 @register
@@ -393,14 +135,14 @@ class LocalizedMethod(CubeMapMethod):
             (
                 "fragment",
                 "//VTK::Light::Dec",
-                "//VTK::Light::Dec\n" + layers + cube_lookup_glsl() + DECODE_GLSL + _SEARCH_GLSL,
+                "//VTK::Light::Dec\n" + layers + cube_lookup_glsl() + DECODE_GLSL + SEARCH_GLSL,
             ),
             (
                 "fragment",
                 "//VTK::Light::Impl",
                 surface_shader.lighting(variant)
                 + surface_shader.VIEW_AND_REFLECT
-                + _LOCALIZED_IMPL
+                + LOCALIZED_IMPL
                 + shade,
             ),
         ]
