@@ -3,6 +3,7 @@
 python benchmarks/tables.py chart  docs/data/chart.json
 python benchmarks/tables.py angular docs/data/chart.json
 python benchmarks/tables.py bench  docs/data/bench.json
+python benchmarks/tables.py true_mirror docs/data/chart_true_mirror.json
 """
 
 from __future__ import annotations
@@ -65,6 +66,51 @@ def chart_table(data) -> str:
         f"Best on `far` against the centroid truth: {best['method']} at {best['resolution']} px, "
         f"{best['psnr_centroid']:.1f} dB (target >= 35 dB).",
     ]
+    return "\n".join(lines)
+
+
+def true_mirror_table(data) -> str:
+    """docs/accuracy.md's true-mirror table: ms / PSNR and wrong pixels against the true
+    mirror / PSNR against the ideal map, at each size the run has."""
+    points = data["points"]
+    scenes = list(dict.fromkeys(p["scene"] for p in points))
+    methods = list(dict.fromkeys(p["method"] for p in points))
+    sizes = sorted({p["resolution"] for p in points})
+    lines = [
+        "| scene | method | " + " | ".join(f"{s} px" for s in sizes) + " |",
+        "| --- | --- | " + " | ".join("---" for _ in sizes) + " |",
+    ]
+    for scene in scenes:
+        for method in methods:
+            cells = []
+            for size in sizes:
+                p = next(
+                    (
+                        q
+                        for q in points
+                        if (q["scene"], q["method"], q["resolution"]) == (scene, method, size)
+                    ),
+                    None,
+                )
+                cells.append(
+                    "n/a"
+                    if p is None
+                    else f"{p['frame_ms']:.0f} / {p['psnr']:.1f} / "
+                    f"{100 * p['wrong_fraction']:.1f}% / {p['psnr_centroid']:.1f}"
+                )
+            if any(c != "n/a" for c in cells):
+                lines.append(f"| {scene} | {method} | " + " | ".join(cells) + " |")
+    front = data.get("pareto_front_true_mirror", {})
+    if front:
+        lines.append("")
+        lines.append(
+            "Pareto front against the true mirror (method, size): "
+            + "; ".join(
+                f"**{scene}**: " + ", ".join(f"{m} {r}" for m, r in entries)
+                for scene, entries in front.items()
+            )
+            + "."
+        )
     return "\n".join(lines)
 
 
@@ -150,4 +196,10 @@ def bench_table(data) -> str:
 if __name__ == "__main__":
     kind, path = sys.argv[1], sys.argv[2]
     data = json.loads(Path(path).read_text())
-    print({"chart": chart_table, "angular": angular_table, "bench": bench_table}[kind](data))
+    tables = {
+        "chart": chart_table,
+        "angular": angular_table,
+        "bench": bench_table,
+        "true_mirror": true_mirror_table,
+    }
+    print(tables[kind](data))
