@@ -13,10 +13,11 @@ from pvenvmap.tools import regimes
     ("scene", "psnr", "wrong", "gain"),
     [
         # measured at 128-px faces in a 160-px window: cubemap / localized
-        ("far", 27.0, 0.02, 6.0),  # 21.0 dB, 2.4% / 29.6 dB, 1.1%
+        ("far", 29.0, 0.015, 8.0),  # 21.0 dB, 2.4% / 29.9 dB, 1.1%
         # near: 18.5 dB, 7.4% before the background and shell layers
-        ("near", 22.0, 0.03, 7.0),  # 14.9 dB, 9.8% / 23.2 dB, 2.2%
-        ("concave", 13.5, 0.12, 9.0),  # 3.0 dB, 84% / 14.6 dB, 7.8%
+        ("near", 22.5, 0.03, 7.5),  # 14.9 dB, 9.8% / 23.3 dB, 2.1%
+        # concave: 14.6 dB, 7.9% before the rim bisection
+        ("concave", 18.0, 0.045, 15.0),  # 3.0 dB, 84% / 19.3 dB, 3.1%
     ],
 )
 def test_localized_follows_each_ray_from_the_surface(scene, psnr, wrong, gain):
