@@ -31,7 +31,13 @@ import numpy as np
 from ..geometry.shape import bounds_distance
 from ..geometry.sizing import clipping_range
 from ..render import surface_shader
-from ..render.actor_data import far_side_actor, surface_distance
+from ..render.actor_data import (
+    encloses,
+    far_side_actor,
+    mapper_input,
+    surface_distance,
+    world_surface,
+)
 from ..render.cube_capture import CubeCapture
 from ..render.distance_pass import DECODE_GLSL, DistancePass
 from ..render.framebuffers import RenderTarget
@@ -102,6 +108,7 @@ class LocalizedMethod(CubeMapMethod):
         self.shell_distance = DistancePass(self.window)
         self.back_layer = False
         self._layers = (False, False)  # the layers the installed shader searches
+        self._enclosed: tuple = (None, False)
         self._back_far = 1.0
         self._shell_far = 1.0
         # id(actor) -> (actor, its far-side stand-in or None, the change key it was made at)
@@ -184,7 +191,9 @@ class LocalizedMethod(CubeMapMethod):
         self._centre = np.asarray(job.centroid, dtype=float)
         bounds = np.asarray(self.actor.GetBounds(), dtype=float)
         self._radius = max(0.5 * float(np.linalg.norm(bounds[1::2] - bounds[0::2])), 1e-12)
-        self.self_layer = job.concave
+        # From inside a closed body (an airplane's fuselage) the layer would hold only the
+        # inside of its walls, and rays from the outside meet it falsely: no layer there.
+        self.self_layer = job.concave and not self._centre_enclosed(job.centroid)
         if self.self_layer:
             self._capture_self(job)
         self._capture_background(job)
@@ -270,6 +279,14 @@ class LocalizedMethod(CubeMapMethod):
             atlas = self.back_capture.atlas
             self.back_map.ensure_size(*atlas.size)
             self._copier.copy(atlas, self.back_map, (0, 0, *atlas.size))
+
+    def _centre_enclosed(self, centroid: np.ndarray) -> bool:
+        """:func:`encloses` for the reflector and its centre, kept while they stay."""
+        data = mapper_input(self.actor)
+        key = (self.actor.GetMTime(), data.GetMTime() if data is not None else None)
+        if self._enclosed[0] != key:
+            self._enclosed = (key, encloses(world_surface(self.actor), centroid))
+        return self._enclosed[1]
 
     def _surface_distance(self, prop, centroid: np.ndarray) -> float:
         """:func:`surface_distance`, kept while the prop, its data and the centroid stay."""

@@ -141,6 +141,27 @@ def ray_caster(surface: pv.PolyData):
     return cast
 
 
+def encloses(surface: pv.PolyData, point: ArrayLike) -> bool:
+    """Whether ``point`` is shut in by ``surface``: rays from it in 14 directions (the axes
+    and the cube's diagonals) all meet it.
+
+    Parameters
+    ----------
+    surface : pyvista.PolyData
+        World-space surface (:func:`world_surface`).
+    point : (3,) float
+
+    Returns
+    -------
+    bool
+    """
+    axes = np.eye(3)
+    diagonals = np.array([(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+    directions = np.vstack([axes, -axes, diagonals / np.sqrt(3.0)])
+    origins = np.repeat(np.asarray(point, dtype=float)[None], len(directions), axis=0)
+    return bool(ray_caster(surface)(origins, directions).all())
+
+
 def world_points(actor: vtkActor) -> np.ndarray:
     """``(n, 3)`` world coordinates of the points ``actor`` draws (its transform applied)."""
     from vtkmodules.util.numpy_support import vtk_to_numpy

@@ -70,3 +70,27 @@ def test_only_objects_near_the_mirror_make_the_layers_behind_them(make_plotter, 
     grey = np.all(np.abs(background.astype(int) - 128) < 8, axis=-1)
     red = (background[..., 0] > 200) & (background[..., 1] < 60)
     assert red.any() and not grey.any()
+
+
+def test_a_body_closed_around_its_centre_gets_no_layer_of_itself(make_plotter, frame):
+    """From inside a closed body the self layer would hold only the inside of its walls, and
+    rays from the outside would meet it falsely (speckles): a bowl gets the layer, a closed
+    peanut whose centre is inside it does not."""
+    grid = pv.ImageData(dimensions=(40, 30, 30), spacing=(0.1, 0.1, 0.1), origin=(-2, -1.5, -1.5))
+    x, y, z = grid.points.T
+    # two blobs joined by a thin neck, through which the centre passes
+    grid["f"] = sum(np.exp(-((x - c) ** 2 + y**2 + z**2) / 0.35) for c in (-0.8, 0.8))
+    peanut = grid.contour([0.3], scalars="f")
+    bowl = pv.Sphere(radius=1.5, start_phi=70, end_phi=180).rotate_x(80)
+    layers = {}
+    for name, mesh in (("peanut", peanut), ("bowl", bowl)):
+        pl = make_plotter(lighting="none")
+        pl.add_mesh(pv.Cube(center=(6, 0, 0)), color="red", lighting=False)
+        options = {"method": "localized", "resolution": 64}
+        actor = pl.add_mesh(mesh, dynamic_reflection=options)
+        image = frame(pl)
+        reflection = pl.reflections[actor]
+        assert reflection.checks.concave, name  # both see themselves by the shape check
+        layers[name] = "self_normals" in reflection.images()
+        assert image.std() > 5
+    assert layers == {"peanut": False, "bowl": True}

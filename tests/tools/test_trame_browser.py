@@ -59,6 +59,13 @@ def browser():
     driver.quit()
 
 
+def offline(output: dict) -> bool:
+    """trame_vtklocal (installed with trame-pyvista) tries to download VTK.wasm for its
+    client-side view when it loads; offline that fails in the background and is printed.
+    Server-side rendering never uses it."""
+    return "gitlab.kitware.com" in output.get("text", "")
+
+
 def screenshot(driver) -> np.ndarray:
     return imageio.imread(io.BytesIO(driver.get_screenshot_as_png()))[..., :3]
 
@@ -110,7 +117,7 @@ def test_the_browser_shows_a_live_reflection(backend, browser, tmp_path):
             o
             for c in notebook.cells
             for o in c.get("outputs", [])
-            if o["output_type"] == "error" or o.get("name") == "stderr"
+            if o["output_type"] == "error" or (o.get("name") == "stderr" and not offline(o))
         ]
         assert not errors, errors
         urls = list(dict.fromkeys(VIEWER_URL.findall(json.dumps(client.widget_state))))
