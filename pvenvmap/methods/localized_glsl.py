@@ -18,6 +18,10 @@ BACK_STEPS = 8
 RIM_STEPS = 5
 """Bisection steps where a search step leaves the reflector's own layer (grazing its rim)."""
 
+SHARPNESS = 3.0
+"""A hit's colour is filtered over 1 / SHARPNESS of a texel (bilinear over a whole texel blurs
+each edge; nearest steps it)."""
+
 SECANT_STEPS = 5
 """Secant refinements of a crossing."""
 
@@ -34,6 +38,16 @@ HIT_TOLERANCE = 0.04
 
 # The samplers are parameters: VTK declares them after //VTK::Light::Dec.
 SEARCH_GLSL = f"""
+vec3 pvenvmapSharp(sampler2D colours, vec2 uv)
+{{
+  // Bilinear filtering over a fraction of a texel only: a hit's colour is the surface's, and
+  // a full texel of blur at every edge of the scene is more than the true mirror shows.
+  vec2 size = vec2(textureSize(colours, 0));
+  vec2 p = uv * size - 0.5;
+  vec2 cell = floor(p);
+  vec2 f = clamp((p - cell - 0.5) * {SHARPNESS} + 0.5, 0.0, 1.0);
+  return texture(colours, (cell + f + 0.5) / size).rgb;
+}}
 float pvenvmapGap(sampler2D distances, float far, vec3 x, out vec2 uv)
 {{
   // how far x lies beyond the captured surface along its face's axis (< 0: in front)
@@ -92,7 +106,7 @@ bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D bac
                                 previousGap, gap, gapMid, beyond);
       vec3 hit = origin + at * r;
       if (abs(gapMid) > {HIT_TOLERANCE} * length(hit)) return false;
-      colour = texture(backColours, pvenvmapCubeMap(hit)).rgb;
+      colour = pvenvmapSharp(backColours, pvenvmapCubeMap(hit));
       return true;
     }}
     previousT = t;
@@ -216,7 +230,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
     vec3 hit = origin + at * r;
     if (abs(gapMid) <= {HIT_TOLERANCE} * length(hit))
     {{
-      return texture(colours, pvenvmapCubeMap(hit)).rgb;
+      return pvenvmapSharp(colours, pvenvmapCubeMap(hit));
     }}
     // A depth discontinuity: the ray passed behind a surface the capture
     // point sees, and what it hits is hidden from there.  The caller looks
