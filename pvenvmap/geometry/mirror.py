@@ -119,12 +119,13 @@ def crop_projection(projection: ArrayLike, rect: ArrayLike) -> np.ndarray:
 
 
 def oblique_near_plane(projection: ArrayLike, plane_eye: ArrayLike) -> np.ndarray:
-    """Replace a perspective projection's near plane with a plane in eye space.
+    """Replace a projection's near plane with a plane in eye space.
 
     Parameters
     ----------
     projection : (4, 4) float
-        An OpenGL-style perspective projection (eye looks along -z).
+        An OpenGL-style perspective or orthographic projection (eye looks along -z): the
+        frustum's far corner is solved for in clip space with w = 1, which holds for both.
     plane_eye : (4,) float
         ``(a, b, c, d)``: points with ``a x + b y + c z + d >= 0`` are kept;
         the eye must be on the other side (``d < 0``).

@@ -185,9 +185,14 @@ class PlanarMethod(ShadedMethod):
         camera = self.renderer.GetActiveCamera()
         center, normal, outline = self._current_plane()
         eye = np.asarray(camera.GetPosition(), dtype=float)
-        self._front = bool(normal @ (eye - center) > 0)
-        if not self._front or camera.GetParallelProjection():
-            return  # from behind the mirror shows its surface; parallel views: see docs
+        if camera.GetParallelProjection():
+            # Every view ray is parallel: the side is the one the rays come from.
+            toward = -np.asarray(camera.GetDirectionOfProjection(), dtype=float)
+        else:
+            toward = eye - center
+        self._front = bool(normal @ toward > 0)
+        if not self._front:
+            return  # from behind, the mirror shows its surface
         width, height = self.renderer.GetSize()
         aspect = width / max(height, 1)
         view = matrix_to_numpy(camera.GetViewTransformMatrix())
@@ -208,6 +213,11 @@ class PlanarMethod(ShadedMethod):
         reflect = mirror.reflection_matrix(center, normal)
         # Keep what lies beyond the mirror once mirrored: n . q <= n . c.
         plane_eye = np.linalg.inv(view).T @ np.r_[-normal, normal @ center]
+        if plane_eye[3] >= 0:
+            # A parallel camera placed behind the plane while looking at its front: the
+            # mirrored view has no near side to clip.  Its plain surface shows.
+            self._front = False
+            return
         self._render(job, cropped, mirror.oblique_near_plane(cropped, plane_eye), reflect, size)
         self._world_to_texture = cropped @ view
 
@@ -254,7 +264,7 @@ class PlanarMethod(ShadedMethod):
         placed = matrix_to_numpy(self.actor.GetMatrix())
         to_texture = self._world_to_texture @ placed
         shader_property = self.actor.GetShaderProperty()
-        reflectivity = self.options.reflectivity if self._front and not parallel else 0.0
+        reflectivity = self.options.reflectivity if self._front else 0.0
         for uniforms in (
             shader_property.GetVertexCustomUniforms(),
             shader_property.GetFragmentCustomUniforms(),

@@ -283,7 +283,7 @@ def _planar_objects():
     return above, below
 
 
-def _planar_render(mesh, matrix, reflect, camera, mode: str, method: str):
+def _planar_render(mesh, matrix, reflect, camera, mode: str, method: str, parallel: bool = False):
     pl = pv.Plotter(off_screen=True, window_size=PLANAR_WINDOW)
     try:
         pl.background_color = (0.1, 0.2, 0.3) if mode != "mask" else (0.0, 0.0, 0.0)
@@ -305,6 +305,8 @@ def _planar_render(mesh, matrix, reflect, camera, mode: str, method: str):
             actor.visibility = mode != "truth"
         actor.user_matrix = matrix
         pl.camera_position = [tuple(c) for c in camera]
+        if parallel:
+            pl.enable_parallel_projection()
         pl.reset_camera_clipping_range()
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", ReflectionAccuracyWarning)  # measured on purpose
@@ -322,6 +324,7 @@ def planar_mirror_error(
     *,
     camera=PLANAR_CAMERA,
     method: str = "planar",
+    parallel: bool = False,
 ) -> dict:
     """A flat mirror's pixels against the scene's mirror image rendered directly.
 
@@ -338,6 +341,8 @@ def planar_mirror_error(
         The mirror's and the objects' transform (identity by default).
     camera : camera position, default: :data:`PLANAR_CAMERA`
     method : str, default: "planar"
+    parallel : bool, default: False
+        Render with a parallel (orthographic) projection.
 
     Returns
     -------
@@ -351,9 +356,9 @@ def planar_mirror_error(
 
     matrix = np.eye(4) if matrix is None else np.asarray(matrix, dtype=float)
     reflect = mirror.reflection_matrix(matrix[:3, 3], matrix[:3, :3] @ [0.0, 0.0, 1.0])
-    shown, drawn = _planar_render(mesh.copy(), matrix, reflect, camera, "mirror", method)
-    truth, _ = _planar_render(mesh.copy(), matrix, reflect, camera, "truth", method)
-    mask, _ = _planar_render(mesh.copy(), matrix, reflect, camera, "mask", method)
+    shown, drawn = _planar_render(mesh.copy(), matrix, reflect, camera, "mirror", method, parallel)
+    truth, _ = _planar_render(mesh.copy(), matrix, reflect, camera, "truth", method, parallel)
+    mask, _ = _planar_render(mesh.copy(), matrix, reflect, camera, "mask", method, parallel)
     judged = ndimage.binary_erosion(mask.min(axis=2) > 250, iterations=2)
     a, b = shown[judged] / 255.0, truth[judged] / 255.0
     return {

@@ -50,8 +50,22 @@ def test_crop_maps_its_rectangle_onto_the_whole_square(x0, w, y0, h):
     assert np.allclose(cropped[2:], P[2:])
 
 
-@given(unit, st.floats(-20.0, -0.5))
-def test_oblique_near_plane_puts_the_plane_at_depth_minus_one(normal, distance):
+def orthographic(near=0.1, far=50.0, half=2.0):
+    """glOrtho(-half, half, -half, half, near, far)."""
+    return np.array(
+        [
+            [1 / half, 0, 0, 0],
+            [0, 1 / half, 0, 0],
+            [0, 0, -2 / (far - near), -(far + near) / (far - near)],
+            [0, 0, 0, 1.0],
+        ]
+    )
+
+
+@pytest.mark.parametrize("projection", [perspective, orthographic])
+@given(normal=unit, distance=st.floats(-20.0, -0.5))
+def test_oblique_near_plane_puts_the_plane_at_depth_minus_one(projection, normal, distance):
+    """For perspective and parallel (orthographic) projections alike."""
     n = np.asarray(normal) / np.linalg.norm(normal)
     if n[2] > -0.2:  # a plane the eye looks at, in front of it
         n = np.array([n[0], n[1], -abs(n[2]) - 0.2])
@@ -59,7 +73,7 @@ def test_oblique_near_plane_puts_the_plane_at_depth_minus_one(normal, distance):
     # points p with n . p = -distance * ... : the plane n.p + d = 0 with the eye on the
     # negative side (d < 0) means kept points are beyond the plane
     d = distance * 0.5  # < 0
-    P = perspective()
+    P = projection()
     oblique = mirror.oblique_near_plane(P, np.r_[n, d])
     assert np.allclose(oblique[[0, 1, 3]], P[[0, 1, 3]])
     # a point on the plane, in view: NDC depth -1

@@ -32,6 +32,15 @@ def test_planar_mirror_matches_the_mirror_image_rendered_directly(name):
     assert error["psnr"] >= 35.0 and error["wrong_fraction"] <= 0.03, error
 
 
+@pytest.mark.parametrize("name", list(MIRRORS))
+def test_a_parallel_projection_gets_the_same_exact_mirror(name):
+    make_mesh, matrix = MIRRORS[name]
+    error = regimes.planar_mirror_error(make_mesh(), matrix, parallel=True)
+    assert error["truth_contrast"] > 0.1 and error["pixels"] > 3000
+    # measured: floor 36.9 dB / 1.1%, tilted disc 41.1 dB / 0.4%
+    assert error["psnr"] >= 35.0 and error["wrong_fraction"] <= 0.03, error
+
+
 def test_an_environment_map_on_a_floor_shows_nothing_of_what_stands_on_it():
     """The reason a flat mirror needs its own method (measured 11.1 dB, 29% wrong)."""
     make_mesh, matrix = MIRRORS["floor"]
