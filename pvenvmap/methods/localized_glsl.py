@@ -32,9 +32,12 @@ before meeting that layer counts."""
 BOUNCES = 4
 """Reflections followed off the reflector's own surface (then black, as the truth does)."""
 
-HIT_TOLERANCE = 0.04
-"""A refined crossing is a hit when its gap is under this fraction of its depth
-(a depth discontinuity leaves a large gap: the hit is hidden from the centre)."""
+HIT_TOLERANCE = 0.12
+"""A refined crossing is a hit when its gap is under this fraction of its depth (a depth
+discontinuity leaves a large gap: the hit is hidden from the centre).  A surface the centre
+sees at a grazing angle (a floor far out) has steep, nearest-sampled texels and leaves a gap
+of several percent too: 0.04 called those hidden (near 24.1 dB); 0.10 to 0.14 give 24.9 to
+25.05 dB, far and the bowl unchanged (docs/accuracy.md)."""
 
 # The samplers are parameters: VTK declares them after //VTK::Light::Dec.
 SEARCH_GLSL = f"""

@@ -13,11 +13,11 @@ from pvenvmap.tools import regimes
     ("scene", "psnr", "wrong", "gain"),
     [
         # measured at 128-px faces in a 160-px window: cubemap / localized
-        ("far", 29.0, 0.015, 8.0),  # 21.0 dB, 2.4% / 29.9 dB, 1.1%
+        ("far", 29.5, 0.01, 8.5),  # 21.0 dB, 2.4% / 30.7 dB, 0.56%
         # near: 18.5 dB, 7.4% before the background and shell layers
-        ("near", 22.5, 0.03, 7.5),  # 14.9 dB, 9.8% / 23.3 dB, 2.1%
+        ("near", 23.5, 0.02, 8.5),  # 14.9 dB, 9.8% / 24.3 dB, 1.3%
         # concave: 14.6 dB, 7.9% before the rim bisection
-        ("concave", 18.0, 0.045, 15.0),  # 3.0 dB, 84% / 19.3 dB, 3.1%
+        ("concave", 18.0, 0.045, 15.0),  # 3.0 dB, 84% / 19.2 dB, 2.8%
     ],
 )
 def test_localized_follows_each_ray_from_the_surface(scene, psnr, wrong, gain):
