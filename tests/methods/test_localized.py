@@ -94,3 +94,17 @@ def test_a_body_closed_around_its_centre_gets_no_layer_of_itself(make_plotter, f
         layers[name] = "self_normals" in reflection.images()
         assert image.std() > 5
     assert layers == {"peanut": False, "bowl": True}
+
+
+@pytest.mark.parametrize(
+    ("scene", "psnr", "wrong"),
+    [
+        # the targets against the true mirror at 256-px faces; measured in the 256-px window:
+        ("far", 30.0, 0.005),  # 32.5 dB, 0.38%
+        ("near", 25.0, 0.03),  # 25.02 dB, 0.96%
+        ("concave", 15.0, 0.30),  # 18.95 dB, 2.8%
+    ],
+)
+def test_the_true_mirror_targets_at_256_px(scene, psnr, wrong):
+    error = regimes.true_mirror_error(scene, "localized", resolution=256, window=256)
+    assert error["psnr"] >= psnr and error["wrong_fraction"] <= wrong, error
