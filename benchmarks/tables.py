@@ -15,8 +15,14 @@ from pathlib import Path
 from statistics import median
 
 
+def _by_key(points) -> dict:
+    """Chart points by ``(scene, method, resolution)``."""
+    return {(p["scene"], p["method"], p["resolution"]): p for p in points}
+
+
 def chart_table(data) -> str:
     points = data["points"]
+    by_key = _by_key(points)
     scenes = list(dict.fromkeys(p["scene"] for p in points))
     methods = list(dict.fromkeys(p["method"] for p in points))
     lines = [
@@ -36,14 +42,7 @@ def chart_table(data) -> str:
         for method in methods:
             cells = []
             for size in (256, 1024):
-                p = next(
-                    (
-                        q
-                        for q in points
-                        if (q["scene"], q["method"], q["resolution"]) == (scene, method, size)
-                    ),
-                    None,
-                )
+                p = by_key.get((scene, method, size))
                 cells.append(
                     "n/a"
                     if p is None
@@ -73,6 +72,7 @@ def true_mirror_table(data) -> str:
     """docs/accuracy.md's true-mirror table: ms / PSNR and wrong pixels against the true
     mirror / PSNR against the ideal map, at each size the run has."""
     points = data["points"]
+    by_key = _by_key(points)
     scenes = list(dict.fromkeys(p["scene"] for p in points))
     methods = list(dict.fromkeys(p["method"] for p in points))
     sizes = sorted({p["resolution"] for p in points})
@@ -84,14 +84,7 @@ def true_mirror_table(data) -> str:
         for method in methods:
             cells = []
             for size in sizes:
-                p = next(
-                    (
-                        q
-                        for q in points
-                        if (q["scene"], q["method"], q["resolution"]) == (scene, method, size)
-                    ),
-                    None,
-                )
+                p = by_key.get((scene, method, size))
                 cells.append(
                     "n/a"
                     if p is None

@@ -32,9 +32,9 @@ from ..geometry.shape import bounds_distance
 from ..geometry.sizing import clipping_range
 from ..render import surface_shader
 from ..render.actor_data import (
+    change_key,
     encloses,
     far_side_actor,
-    mapper_input,
     surface_distance,
     world_surface,
 )
@@ -65,10 +65,8 @@ _UNIFORMS = (
     "pvenvmapFar",
     "pvenvmapSearch",
     "pvenvmapBias",
-    "pvenvmapSelfLayer",
     "pvenvmapSelfFar",
     "pvenvmapWriteNormal",
-    "pvenvmapBackLayer",
     "pvenvmapBackFar",
     "pvenvmapShellFar",
 )
@@ -282,17 +280,14 @@ class LocalizedMethod(CubeMapMethod):
 
     def _centre_enclosed(self, centroid: np.ndarray) -> bool:
         """:func:`encloses` for the reflector and its centre, kept while they stay."""
-        data = mapper_input(self.actor)
-        key = (self.actor.GetMTime(), data.GetMTime() if data is not None else None)
+        key = change_key(self.actor)
         if self._enclosed[0] != key:
             self._enclosed = (key, encloses(world_surface(self.actor), centroid))
         return self._enclosed[1]
 
     def _surface_distance(self, prop, centroid: np.ndarray) -> float:
         """:func:`surface_distance`, kept while the prop, its data and the centroid stay."""
-        mapper = prop.GetMapper() if prop.IsA("vtkActor") else None
-        data = mapper.GetInputDataObject(0, 0) if mapper is not None else None
-        key = (prop.GetMTime(), data.GetMTime() if data is not None else None, tuple(centroid))
+        key = (*change_key(prop), tuple(centroid))
         entry = self._distances.get(id(prop))
         if entry is None or entry[0] is not prop or entry[1] != key:
             entry = (prop, key, surface_distance(prop, centroid))
@@ -301,9 +296,7 @@ class LocalizedMethod(CubeMapMethod):
 
     def _far_side(self, actor: vtkActor) -> vtkActor | None:
         """The actor's depth-only far side, made again when the actor or its data change."""
-        mapper = actor.GetMapper()
-        data = mapper.GetInputDataObject(0, 0) if mapper is not None else None
-        key = (actor.GetMTime(), data.GetMTime() if data is not None else None)
+        key = change_key(actor)
         entry = self._far_sides.get(id(actor))
         if entry is None or entry[0] is not actor or entry[2] != key:
             if entry is not None and entry[1] is not None:
@@ -355,9 +348,7 @@ class LocalizedMethod(CubeMapMethod):
         # Half the linear steps fall within two reflector radii of the surface.
         uniforms.SetUniformf("pvenvmapSearch", 2.0 * self._radius)
         uniforms.SetUniformf("pvenvmapBias", 1e-4 * self._radius)
-        uniforms.SetUniformi("pvenvmapSelfLayer", int(self.self_layer))
         uniforms.SetUniformf("pvenvmapSelfFar", self._self_far)
-        uniforms.SetUniformi("pvenvmapBackLayer", int(self.back_layer))
         uniforms.SetUniformf("pvenvmapBackFar", self._back_far)
         uniforms.SetUniformf("pvenvmapShellFar", self._shell_far)
 

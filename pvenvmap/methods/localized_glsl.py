@@ -117,6 +117,25 @@ bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D bac
   }}
   return false;
 }}
+bool pvenvmapBisect(sampler2D distances, float far, vec3 origin, vec3 r, bool followJump,
+                    inout float lo, float hi, inout float gapLo, out float t, out float gap)
+{{
+  // A crossing of a layer between lo (in front of it) and hi, where a search step passed
+  // the layer's silhouette: halve towards where the layer ends (its background) or, with
+  // followJump, where its depth jumps away faster than the ray moves.
+  vec2 uv;
+  t = hi;
+  gap = -1e30;
+  for (int k = 0; k < {RIM_STEPS}; ++k)
+  {{
+    float mid = 0.5 * (lo + hi);
+    float g = pvenvmapGap(distances, far, origin + mid * r, uv);
+    if (g >= 0.0) {{ t = mid; gap = g; return true; }}
+    if (g < -1e29 || (followJump && g < gapLo - (mid - lo))) {{ hi = mid; }}
+    else {{ lo = mid; gapLo = g; }}
+  }}
+  return false;
+}}
 vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours,
                    sampler2D selfDistances, vec3 origin, vec3 r, bool withSelf,
                    out bool selfHit, out bool hidden, out vec3 hitPoint, out vec3 hitNormal)
@@ -178,37 +197,20 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
       previousGap = gap;
     }}
   }}
-  if (leftSelf && crossed != 2)
+  // Bisect the intervals the loop recorded, the reflector's own rim first.
+  float tFound, gapFound;
+  if (leftSelf && crossed != 2
+      && pvenvmapBisect(selfDistances, pvenvmapSelfFar, origin, r, false, rimLo, rimHi, rimGap,
+                        tFound, gapFound))
   {{
-    // Bisect for a crossing of the reflector's own layer before its rim.
-    float lo = rimLo, hi = rimHi;
-    for (int k = 0; k < {RIM_STEPS}; ++k)
-    {{
-      float mid = 0.5 * (lo + hi);
-      float g = pvenvmapGap(selfDistances, pvenvmapSelfFar, origin + mid * r, uv);
-      if (g >= 0.0)
-      {{
-        previousT = lo; previousSelf = rimGap; t = mid; gap = g; crossed = 2;
-        break;
-      }}
-      if (g < -1e29) {{ hi = mid; }} else {{ lo = mid; rimGap = g; }}
-    }}
+    previousT = rimLo; previousSelf = rimGap; t = tFound; gap = gapFound; crossed = 2;
   }}
-  if (jumped && crossed != 2)
+  if (jumped && crossed != 2
+      && pvenvmapBisect(distances, pvenvmapFar, origin, r, true, jumpLo, jumpHi, jumpGap,
+                        tFound, gapFound))
   {{
-    // Bisect towards the jump for a crossing before the one found (or instead of none).
-    float lo = jumpLo, hi = jumpHi;
-    for (int k = 0; k < {RIM_STEPS}; ++k)
-    {{
-      float mid = 0.5 * (lo + hi);
-      float g = pvenvmapGap(distances, pvenvmapFar, origin + mid * r, uv);
-      if (g >= 0.0)
-      {{
-        previousT = lo; previousGap = jumpGap; t = mid; gap = g; crossed = 1;
-        break;
-      }}
-      if (g < jumpGap - (mid - lo)) {{ hi = mid; }} else {{ lo = mid; jumpGap = g; }}
-    }}
+    // a crossing before the one found, or instead of none
+    previousT = jumpLo; previousGap = jumpGap; t = tFound; gap = gapFound; crossed = 1;
   }}
   if (crossed == 2)
   {{
@@ -251,8 +253,8 @@ vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfCol
 {{
   bool selfHit, hidden;
   vec3 hit, n, colour = vec3(0.0);
-  // Constant when a layer is not captured, so the compiler drops its code altogether.
-  bool withSelf = PVENVMAP_SELF_LAYER == 1 && pvenvmapSelfLayer == 1;
+  // Constant: without the layer the compiler drops its code altogether.
+  bool withSelf = PVENVMAP_SELF_LAYER == 1;
   for (int bounce = 0; bounce < {BOUNCES}; ++bounce)
   {{
     colour = pvenvmapTrace(colours, distances, selfColours, selfDistances, origin, r,
@@ -265,7 +267,7 @@ vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfCol
   if (selfHit) return vec3(0.0);  // out of bounces, as a chain of mirrors fades
   // Behind a near object: the background layer, searched once, outside the loop.
   vec3 behind;
-  if (hidden && PVENVMAP_BACK_LAYER == 1 && pvenvmapBackLayer == 1
+  if (hidden && PVENVMAP_BACK_LAYER == 1
       && pvenvmapTraceBack(distances, backColours, backDistances, shellDistances, hit, r, behind))
   {{
     return behind;

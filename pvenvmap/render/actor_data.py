@@ -206,6 +206,17 @@ def surface_distance(prop: vtkProp3D, point: ArrayLike) -> float:
     return float(np.linalg.norm(world - point))
 
 
+def change_key(prop: vtkProp3D) -> tuple:
+    """``(prop's MTime, its mapper input's MTime)``: what caches of a prop's geometry key on.
+
+    The input is read as the mapper holds it, without updating its pipeline: an update here
+    would touch the prop's redraw time and recapture every map that shows it.
+    """
+    mapper = prop.GetMapper() if prop.IsA("vtkActor") else None
+    data = mapper.GetInputDataObject(0, 0) if mapper is not None else None
+    return (prop.GetMTime(), data.GetMTime() if data is not None else None)
+
+
 def far_side_actor(actor: vtkActor) -> vtkActor | None:
     """A depth-only stand-in for ``actor``: its surface in world space, front faces culled.
 
@@ -224,8 +235,7 @@ def far_side_actor(actor: vtkActor) -> vtkActor | None:
     """
     from . import vtk_classes as vtk
 
-    # The mapper's current input, not mapper_input(): updating the pipeline here would
-    # touch the actor's redraw time, and so recapture the map on the next frame.
+    # The mapper's current input, not mapper_input(): as in change_key.
     mapper = actor.GetMapper()
     data = mapper.GetInputDataObject(0, 0) if mapper is not None else None
     if data is None or not data.IsA("vtkDataSet") or data.GetNumberOfCells() == 0:
