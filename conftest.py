@@ -7,9 +7,15 @@ from __future__ import annotations
 
 import gc
 import os
+import sys
 import weakref
 
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+# Mesa reports a GL error it raised on stderr ("Mesa: User error: ...") when this is set.
+# VTK drains glGetError inside its own frame (vtkOpenGLClearErrorMacro), so an error
+# raised in the middle of a frame (a failed blit in a capture) never reaches
+# fail_on_gl_errors; Mesa's own report of it does reach fail_on_mesa_errors.
+os.environ.setdefault("MESA_DEBUG", "1")
 
 import pytest
 import pyvista as pv
@@ -68,6 +74,21 @@ def fail_on_gl_errors(monkeypatch):
     yield errors
     if errors:
         pytest.fail("OpenGL reported:\n" + "\n".join(sorted(set(errors))))
+
+
+@pytest.fixture(autouse=True)
+def fail_on_mesa_errors(capfd):
+    """Fail a test during which Mesa reported a GL error (MESA_DEBUG, set above)."""
+    yield
+    captured = capfd.readouterr()
+    # Give the output back to pytest's report of the test.
+    print(captured.out, end="")
+    print(captured.err, end="", file=sys.stderr)
+    reports = sorted(
+        {line.strip() for line in captured.err.splitlines() if line.startswith("Mesa:")}
+    )
+    if reports:
+        pytest.fail("Mesa reported:\n" + "\n".join(reports))
 
 
 class _Census:

@@ -126,7 +126,7 @@ class DynamicReflection:
         """The method's name: the option's, or under ``"auto"`` the one chosen now."""
         if self.options.method != auto.AUTO:
             return self.options.method
-        key = (self.actor.GetMTime(), data.GetMTime(), _props_state(props))
+        key = (actor_data.change_key(self.actor), data.GetMTime(), _props_state(props))
         if key != self._choice_key or self.choice is None:
             self._choice_key = key
             self.choice = auto.choose(
@@ -202,8 +202,8 @@ class DynamicReflection:
 
     def _radius(self) -> float:
         """Bounding-sphere radius about the centroid (world units), cached."""
-        data = actor_data.mapper_input(self.actor)
-        key = (self.actor.GetMTime(), data.GetMTime() if data is not None else None)
+        actor_data.mapper_input(self.actor)  # its pipeline brought up to date
+        key = actor_data.change_key(self.actor)
         if key != self._radius_key:
             points = actor_data.world_points(self.actor)
             self._radius_value = (
@@ -329,16 +329,16 @@ class DynamicReflection:
             self._pending_views = []
         job = self._job(props, lights, face_size)
         self.method.render_views(job, views)
+        if not self._pending_views:
+            self.method.finish(job)  # may render more views (localized's layers)
+            self._map_frame = self._pending_frame
+            self.captures += 1
         # The capture drew the scene's actors through the same shader
         # programs as the main view, and VTK re-sends a program's camera and
         # light uniforms only once the camera's MTime passes the time they
         # were last set: without this a still camera's frame draws the scene
         # with the last capture camera's projection and lights.
         actor_data.touch_cameras(self.window)
-        if not self._pending_views:
-            self.method.finish(job)
-            self._map_frame = self._pending_frame
-            self.captures += 1
 
     def _job(
         self, props: Sequence[vtkProp3D], lights: Sequence[vtkLight], face_size: int
@@ -413,8 +413,8 @@ class DynamicReflection:
 
 
 def _props_state(props: Sequence[vtkProp3D]) -> tuple:
-    """What of each prop a capture shows, as a key: which, its redraw time, its visibility."""
-    return tuple((id(p), p.GetRedrawMTime(), p.GetVisibility()) for p in props)
+    """What of each prop a capture shows, as a key (``actor_data.redraw_key``)."""
+    return tuple(actor_data.redraw_key(p) for p in props)
 
 
 def check_reflector(actor: Any):

@@ -232,13 +232,13 @@ def test_reflectors_in_two_subplots_each_capture_their_own_renderer(room, make_p
         (["chart", "--replot", __file__], "not a readable chart.json"),
     ],
 )
-def test_the_command_line_refuses_bad_arguments_before_doing_any_work(argv, message, capsys):
+def test_the_command_line_refuses_bad_arguments_before_doing_any_work(argv, message, capfd):
     from pvenvmap.tools.cli import main
 
     with pytest.raises(SystemExit) as exit_info:
         main(argv)
     assert exit_info.value.code == 2
-    assert message in capsys.readouterr().err
+    assert message in capfd.readouterr().err
 
 
 def test_the_command_line_has_a_version_and_runs_as_a_module():

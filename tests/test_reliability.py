@@ -423,8 +423,9 @@ def test_degenerate_triangles_raise_no_numpy_warnings():
     pl.close()
 
 
-def test_the_suite_catches_an_opengl_error_left_by_a_frame(fail_on_gl_errors):
-    """The fixture that fails tests on GL errors does see them."""
+def test_the_suite_catches_an_opengl_error_left_by_a_frame(fail_on_gl_errors, capfd):
+    """The fixtures that fail tests on GL errors do see them: glGetError after a frame,
+    and Mesa's own report (which also sees errors VTK drains inside a frame)."""
     import ctypes
 
     pl = pv.Plotter(off_screen=True, window_size=(32, 32))
@@ -435,6 +436,8 @@ def test_the_suite_catches_an_opengl_error_left_by_a_frame(fail_on_gl_errors):
     pl.close()
     assert any("0x0500" in error for error in fail_on_gl_errors)
     fail_on_gl_errors.clear()
+    # read here, it is not seen by fail_on_mesa_errors after the test
+    assert "Mesa: User error: GL_INVALID_ENUM" in capfd.readouterr().err
 
 
 def test_removing_one_reflector_leaves_the_other_drawing():

@@ -22,7 +22,7 @@ from vtkmodules.vtkCommonMath import vtkMatrix4x4
 from ..geometry import mirror
 from ..render import surface_shader
 from ..render import vtk_classes as vtk
-from ..render.actor_data import mapper_input, matrix_to_numpy, world_surface
+from ..render.actor_data import change_key, mapper_input, matrix_to_numpy, world_surface
 from ..render.cube_capture import detach_props
 from ..render.framebuffers import (
     RenderTarget,
@@ -174,8 +174,8 @@ class PlanarMethod(ShadedMethod):
     def _current_plane(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Centre, reflective-side normal and outline points, redone when the mesh or
         its transform changes."""
-        data = mapper_input(self.actor)
-        key = (self.actor.GetMTime(), data.GetMTime() if data is not None else None)
+        mapper_input(self.actor)  # its pipeline brought up to date
+        key = change_key(self.actor)
         if key != self._plane_key:
             center, normal, _, points = mirror_plane(self.actor)
             self._plane, self._plane_key = (center, normal, _outline(points)), key

@@ -206,15 +206,60 @@ def surface_distance(prop: vtkProp3D, point: ArrayLike) -> float:
     return float(np.linalg.norm(world - point))
 
 
-def change_key(prop: vtkProp3D) -> tuple:
-    """``(prop's MTime, its mapper input's MTime)``: what caches of a prop's geometry key on.
+def _address(vtk_object) -> str | None:
+    # A VTK object's own address: a wrapper's id() changes whenever Python lets the
+    # wrapper go and VTK hands out a new one for the same object.
+    return None if vtk_object is None else vtk_object.__this__
 
-    The input is read as the mapper holds it, without updating its pipeline: an update here
-    would touch the prop's redraw time and recapture every map that shows it.
-    """
+
+def _current_input(prop: vtkProp3D):
+    # Read as the mapper holds it, without updating its pipeline: an update here would
+    # touch the prop's redraw time and recapture every map that shows it.
     mapper = prop.GetMapper() if prop.IsA("vtkActor") else None
-    data = mapper.GetInputDataObject(0, 0) if mapper is not None else None
-    return (prop.GetMTime(), data.GetMTime() if data is not None else None)
+    return mapper.GetInputDataObject(0, 0) if mapper is not None else None
+
+
+def change_key(prop: vtkProp3D) -> tuple:
+    """What caches of a prop's world-space geometry key on: its matrix and its data's MTime.
+
+    Not the prop's own MTime: VTK's render passes touch it (``SetPropertyKeys``) when a
+    translucent prop first joins a frame, which changes nothing it shows.
+    """
+    data = _current_input(prop)
+    return (
+        tuple(prop.GetMatrix().GetData()),
+        _address(data),
+        data.GetMTime() if data is not None else None,
+    )
+
+
+def redraw_key(prop: vtkProp3D) -> tuple:
+    """What of a prop a capture shows, as a key: which prop, its visibility, placement,
+    property, textures, mapper and data.
+
+    For an actor, what its redraw time (``GetRedrawMTime``) covers, except the actor's own
+    MTime, which VTK's translucent passes touch without changing anything it shows (see
+    :func:`change_key`); other props key on their redraw time.
+    """
+    redraw_time = prop.GetRedrawMTime()  # also brings the mapper's input up to date
+    if not prop.IsA("vtkActor"):
+        return (_address(prop), prop.GetVisibility(), redraw_time)
+    parts = (
+        prop.GetProperty(),
+        prop.GetBackfaceProperty(),
+        prop.GetTexture(),
+        prop.GetShaderProperty(),
+        prop.GetMapper(),
+        _current_input(prop),
+    )
+    return (
+        _address(prop),
+        prop.GetVisibility(),
+        prop.GetForceOpaque(),
+        prop.GetForceTranslucent(),
+        tuple(prop.GetMatrix().GetData()),
+        tuple((_address(part), part.GetMTime()) if part is not None else None for part in parts),
+    )
 
 
 def far_side_actor(actor: vtkActor) -> vtkActor | None:

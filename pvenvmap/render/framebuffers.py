@@ -23,6 +23,7 @@ if TYPE_CHECKING:
     from vtkmodules.vtkRenderingCore import vtkRenderWindow
 
 
+GL_FRAMEBUFFER = 0x8D40
 GL_DRAW_FRAMEBUFFER = 0x8CA9
 GL_SCISSOR_TEST = 0x0C11
 GL_DEPTH_TEST = 0x0B71
@@ -94,6 +95,11 @@ def gl_errors(render_window: vtkRenderWindow) -> list[int]:
 class RenderTarget:
     """A framebuffer with one RGBA8 colour texture and a depth buffer.
 
+    The depth buffer is 32-bit float, as VTK's own render framebuffers are: VTK's
+    translucent pass blits depth into a 32-bit float texture, and a blit between depth
+    formats that differ is a GL error (GL_INVALID_OPERATION) that leaves it without
+    the opaque geometry's depth.
+
     Parameters
     ----------
     render_window : vtkOpenGLRenderWindow
@@ -123,7 +129,7 @@ class RenderTarget:
         try:
             if self.size == (0, 0):
                 self.fbo.PopulateFramebuffer(
-                    width, height, True, 1, vtk.VTK_UNSIGNED_CHAR, self._depth, 24, 0, False
+                    width, height, True, 1, vtk.VTK_UNSIGNED_CHAR, self._depth, 32, 0, False
                 )
             else:
                 self.fbo.Resize(width, height)
@@ -153,8 +159,13 @@ class RenderTarget:
                 state.Pop()
 
     def bind_for_drawing(self) -> None:
-        """Make this the draw framebuffer (callers push/pop the bindings)."""
-        self.fbo.Bind(GL_DRAW_FRAMEBUFFER)
+        """Make this the draw and the read framebuffer (callers push/pop the bindings).
+
+        Read too: VTK's translucent pass (order-independent transparency) copies the depth
+        of the opaque geometry from the *read* framebuffer; left on the window's, a capture
+        drew translucent actors through the opaque ones that hide them.
+        """
+        self.fbo.Bind(GL_FRAMEBUFFER)
         self.fbo.ActivateDrawBuffer(0)
 
     def read_rgb(self) -> np.ndarray:
