@@ -256,7 +256,9 @@ def _is_closed(data: vtkDataSet) -> bool:
     import pyvista as pv
 
     mesh = pv.wrap(data)
-    surface = mesh if isinstance(mesh, pv.PolyData) else mesh.extract_surface()
+    surface = (
+        mesh if isinstance(mesh, pv.PolyData) else mesh.extract_surface(algorithm="dataset_surface")
+    )
     return surface.n_open_edges == 0
 
 

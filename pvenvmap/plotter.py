@@ -73,6 +73,9 @@ class Reflections:
         self._items: dict[int, DynamicReflection] = {}
         self._observers: dict[int, tuple[Any, int]] = {}
         self._faults: dict[int, str] = {}
+        # Reflectors taken out with remove_actor, held weakly with their options: the same
+        # actor added back (a Qt app toggling it) is a mirror again.
+        self._dormant: dict[int, tuple[weakref.ref, ReflectionOptions]] = {}
         _REGISTRIES.add(self)
 
     def add(
@@ -106,6 +109,7 @@ class Reflections:
             raise ValueError("the actor must be added to the renderer before it can reflect")
         self._prune()
         self.remove(actor)
+        self._dormant.pop(id(actor), None)
         reflection = DynamicReflection(renderer, actor, parsed)
         self._items[id(actor)] = reflection
         key = id(renderer)
@@ -115,7 +119,12 @@ class Reflections:
         return reflection
 
     def remove(self, actor: vtkActor) -> None:
-        """Stop reflecting on ``actor`` and release what it made."""
+        """Stop reflecting on ``actor`` and release what it made.
+
+        Unlike ``plotter.remove_actor``, after which the same actor added back reflects
+        again, this ends its reflection for good.
+        """
+        self._dormant.pop(id(actor), None)
         reflection = self._items.pop(id(actor), None)
         self._faults.pop(id(actor), None)
         if reflection is not None:
@@ -132,8 +141,30 @@ class Reflections:
             if not reflection.renderer.HasViewProp(reflection.actor):
                 del self._items[key]
                 self._faults.pop(key, None)
+                self._dormant[key] = (weakref.ref(reflection.actor), reflection.options)
                 reflection.release()
+        for key, (actor, _options) in list(self._dormant.items()):
+            if actor() is None:
+                del self._dormant[key]
         self._drop_idle_observers()
+
+    def _revive(self, actor: vtkActor, renderer: vtkRenderer) -> None:
+        """Reflect again on an actor that ``remove_actor`` took out, now added back."""
+        entry = self._dormant.get(id(actor))
+        if entry is None or entry[0]() is not actor:
+            return
+        if not any(r is renderer for r in self._plotter.renderers):
+            return
+        try:
+            self.add(actor, entry[1], renderer=renderer)
+        except (TypeError, ValueError) as error:
+            # it changed into something that cannot mirror while it was out
+            self._dormant.pop(id(actor), None)
+            warnings.warn(
+                f"{_actor_name(actor)} was added back without its reflection: {error}",
+                RuntimeWarning,
+                stacklevel=diagnostics.user_stacklevel(),
+            )
 
     def _drop_idle_observers(self) -> None:
         used = {id(r.renderer) for r in self._items.values()}
@@ -202,6 +233,7 @@ class Reflections:
         for reflection in self._items.values():
             reflection.release()
         self._items.clear()
+        self._dormant.clear()
         self._drop_idle_observers()
 
     __plotter_deep_clean__ = __plotter_close__
@@ -258,7 +290,7 @@ def check_mesh(mesh: Any) -> None:
     ):
         raise TypeError(
             "dynamic_reflection needs a single mesh, not a MultiBlock: combine its blocks "
-            "first (mesh.combine().extract_surface())"
+            "first (mesh.combine().extract_surface(algorithm='dataset_surface'))"
         )
     if hasattr(mesh, "IsA") and mesh.IsA("vtkDataSet"):
         data = mesh
@@ -322,6 +354,19 @@ def enable() -> None:
     setattr(remove_actor_and_reflection, _PATCH_MARK, remove_actor)
     Renderer.remove_actor = remove_actor_and_reflection
 
+    add_actor = Renderer.add_actor
+
+    @functools.wraps(add_actor)
+    def add_actor_and_reflection(self, actor, *args, **kwargs):
+        added = add_actor(self, actor, *args, **kwargs)
+        for registry in list(_REGISTRIES):
+            if registry._dormant:
+                registry._revive(actor, self)
+        return added
+
+    setattr(add_actor_and_reflection, _PATCH_MARK, add_actor)
+    Renderer.add_actor = add_actor_and_reflection
+
     show = pv.Plotter.show
 
     @functools.wraps(show)
@@ -361,6 +406,9 @@ def disable() -> None:
     original = getattr(Renderer.remove_actor, _PATCH_MARK, None)
     if original is not None:
         Renderer.remove_actor = original
+    original = getattr(Renderer.add_actor, _PATCH_MARK, None)
+    if original is not None:
+        Renderer.add_actor = original
     original = getattr(pv.Plotter.show, _PATCH_MARK, None)
     if original is not None:
         pv.Plotter.show = original

@@ -228,9 +228,13 @@ class DynamicReflection:
 
     def next_face_size(self) -> int:
         """Capture resolution for the next update."""
-        if self.options.resolution == "auto":
-            return sizing.auto_face_size(self.screen_diameter())
-        return int(self.options.resolution)
+        if self.options.resolution != "auto":
+            return int(self.options.resolution)
+        if self.face_size and self.window.GetTileScale() != (1, 1):
+            # A tiled render (screenshot(scale=...)) draws the same world tile by tile:
+            # each tile's size would change the map's and recapture it for nothing.
+            return self.face_size
+        return sizing.auto_face_size(self.screen_diameter())
 
     def _scene_key(
         self,
@@ -433,7 +437,7 @@ def check_reflector(actor: Any):
     if mapper.IsA("vtkCompositePolyDataMapper") or mapper.IsA("vtkCompositePolyDataMapper2"):
         raise TypeError(
             "a reflector must be a single mesh, not a MultiBlock: combine its blocks first "
-            "(mesh.combine().extract_surface())"
+            "(mesh.combine().extract_surface(algorithm='dataset_surface'))"
         )
     data = actor_data.mapper_input(actor)
     if data is None:

@@ -291,6 +291,46 @@ def test_removing_and_adding_the_same_actor_back_reflects_at_once(method):
     pl.close()
 
 
+@pytest.mark.parametrize("method", ["auto", "spheremap", "localized"])
+def test_an_actor_removed_and_added_back_through_the_plotter_is_a_mirror_again(method):
+    """What a Qt app toggling an actor does: ``remove_actor`` then ``add_actor``."""
+    pl = _environment_plotter()
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection={"method": method})
+    expected = _frame(pl)
+    pl.remove_actor(actor, render=False)
+    assert actor not in pl.reflections
+    _frame(pl)
+    pl.add_actor(actor)
+    assert actor in pl.reflections
+    assert pl.reflections[actor].options.method == method
+    np.testing.assert_allclose(_frame(pl), expected, atol=2)
+    pl.close()
+
+
+def test_an_actor_whose_reflection_was_removed_comes_back_plain():
+    """``plotter.reflections.remove`` ends the reflection for good, as it says."""
+    pl = _environment_plotter()
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
+    pl.reflections.remove(actor)
+    pl.remove_actor(actor, render=False)
+    pl.add_actor(actor)
+    assert actor not in pl.reflections
+    pl.close()
+
+
+def test_a_removed_reflector_is_not_kept_alive_for_its_return():
+    pl = _environment_plotter()
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
+    _frame(pl)
+    pl.remove_actor(actor, render=False)
+    gone = weakref.ref(actor)
+    del actor
+    gc.collect()
+    assert gone() is None
+    _frame(pl)
+    pl.close()
+
+
 @pytest.mark.parametrize("method", ["spheremap", "cubemap"])
 def test_time_slicing_shows_a_whole_map_from_the_first_frame(method):
     images = []
@@ -472,3 +512,49 @@ def test_the_soak_script_runs_clean_in_short():
         assert report[phase]["reflections_alive"] == 0, phase
         assert report[phase]["memory_growth_mb"] < 50, phase
     assert report["reflections_alive_after_close"] == 0
+
+
+def _tiled_scene(method):
+    pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
+    pl.add_mesh(pv.Cube(center=(3, 0, 0)), color="red")
+    pl.add_mesh(pv.Sphere(center=(0, 3, 0), radius=0.5), color="blue")
+    if method == "planar":
+        mirror = pv.Plane(center=(0, 0, -1), i_size=5, j_size=5)
+    else:
+        mirror = pv.Sphere()
+    actor = pl.add_mesh(mirror, dynamic_reflection={"method": method})
+    pl.camera_position = [(5, -5, 3), (0, 0, 0), (0, 0, 1)]
+    return pl, pl.reflections[actor]
+
+
+@pytest.mark.parametrize("method", ["auto", "spheremap", "cubemap", "localized"])
+def test_a_scaled_screenshot_reuses_the_map(method):
+    """``screenshot(scale=2)`` renders tile by tile; an environment map does not depend on
+    the tile, so nothing is recaptured, and the big image is the small one, finer."""
+    pl, reflection = _tiled_scene(method)
+    small = pl.screenshot().astype(int)
+    captures, views = reflection.captures, reflection.faces_rendered
+    big = pl.screenshot(scale=2).astype(int)
+    assert (reflection.captures, reflection.faces_rendered) == (captures, views)
+    pl.render()
+    assert reflection.captures == captures
+    pl.close()
+    assert big.shape == (2 * SIZE, 2 * SIZE, 3)
+    halved = big.reshape(SIZE, 2, SIZE, 2, 3).mean(axis=(1, 3))
+    # edges resample differently; the picture is the same
+    assert np.mean(np.abs(halved - small).max(axis=2) > 40) < 0.03
+
+
+def test_a_scaled_screenshot_of_a_planar_mirror_renders_it_once_per_tile_at_most():
+    """The planar mirror's view depends on the tile's projection: once per tile."""
+    pl, reflection = _tiled_scene("planar")
+    small = pl.screenshot().astype(int)
+    renders = []
+    tag = pl.renderer.AddObserver("StartEvent", lambda *_: renders.append(1))
+    captures = reflection.captures
+    big = pl.screenshot(scale=2).astype(int)
+    pl.renderer.RemoveObserver(tag)
+    assert reflection.captures - captures <= len(renders)
+    pl.close()
+    halved = big.reshape(SIZE, 2, SIZE, 2, 3).mean(axis=(1, 3))
+    assert np.mean(np.abs(halved - small).max(axis=2) > 40) < 0.03

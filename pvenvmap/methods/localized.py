@@ -328,7 +328,7 @@ class LocalizedMethod(CubeMapMethod):
             before_face=turn_to,
         )
         uniforms.SetUniformi("pvenvmapWriteNormal", 0)
-        uniforms.SetUniformf("pvenvmapReflectivity", float(self.options.reflectivity))
+        uniforms.SetUniformf("pvenvmapReflectivity", self.reflectivity)
         atlas = self.self_capture.atlas
         self.self_map.ensure_size(*atlas.size)
         self._copier.copy(atlas, self.self_map, (0, 0, *atlas.size))

@@ -5,9 +5,8 @@ plane (the reflection as the camera's model transform), into a texture the
 size of the mirror's footprint on screen, with the near plane moved onto the
 mirror so that nothing behind it leaks in (:mod:`pvenvmap.geometry.mirror`).
 Each mirror fragment looks its texel up with projective coordinates of its
-own position, so the reflection is exact wherever the mirror shows.  Seen
-from behind (from the side its normals turn away from), the mirror shows its
-plain lit surface.
+own position, so the reflection is exact wherever the mirror shows.  Both
+sides reflect, as VTK draws both sides of a surface: the one the camera is on.
 """
 
 from __future__ import annotations
@@ -124,7 +123,8 @@ class PlanarMethod(ShadedMethod):
     def variant_for(
         cls, actor: vtkActor, data: vtkDataSet, options: ReflectionOptions
     ) -> ShaderVariant:
-        # Always lit: seen from behind, the mirror shows its own surface.
+        # Always lit: seen edge-on (or a parallel camera behind the plane), the mirror
+        # shows its own surface.
         return dataclasses.replace(super().variant_for(actor, data, options), lit=True)
 
     @classmethod
@@ -190,9 +190,14 @@ class PlanarMethod(ShadedMethod):
             toward = -np.asarray(camera.GetDirectionOfProjection(), dtype=float)
         else:
             toward = eye - center
-        self._front = bool(normal @ toward > 0)
+        # VTK draws both sides of a surface, so the mirror reflects on the side the camera
+        # is on, as the same triangles wound the other way would.
+        side = float(normal @ toward)
+        self._front = abs(side) > 1e-12 * max(float(np.linalg.norm(toward)), 1e-300)
         if not self._front:
-            return  # from behind, the mirror shows its surface
+            return  # edge-on: no side to reflect
+        if side < 0:
+            normal = -normal
         width, height = self.renderer.GetSize()
         aspect = width / max(height, 1)
         view = matrix_to_numpy(camera.GetViewTransformMatrix())
@@ -264,7 +269,7 @@ class PlanarMethod(ShadedMethod):
         placed = matrix_to_numpy(self.actor.GetMatrix())
         to_texture = self._world_to_texture @ placed
         shader_property = self.actor.GetShaderProperty()
-        reflectivity = self.options.reflectivity if self._front else 0.0
+        reflectivity = self.reflectivity if self._front else 0.0
         for uniforms in (
             shader_property.GetVertexCustomUniforms(),
             shader_property.GetFragmentCustomUniforms(),

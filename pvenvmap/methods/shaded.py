@@ -55,6 +55,11 @@ class ShadedMethod(Method):
         return self._variant
 
     @property
+    def reflectivity(self) -> float:
+        """The ``pvenvmapReflectivity`` uniform (``surface_shader.mirror_reflectivity``)."""
+        return surface_shader.mirror_reflectivity(self.actor, self.options.reflectivity)
+
+    @property
     def lookup_scale(self) -> float:
         """The ``pvenvmapScale`` uniform: ``tan(fov / 2)`` of the map's faces."""
         return 1.0
@@ -64,7 +69,8 @@ class ShadedMethod(Method):
         cls, actor: vtkActor, data: vtkDataSet, options: ReflectionOptions
     ) -> ShaderVariant:
         """The shader variant ``actor`` needs now."""
-        return ShaderVariant.of(actor, data, lit=options.reflectivity < 1.0)
+        reflectivity = surface_shader.mirror_reflectivity(actor, options.reflectivity)
+        return ShaderVariant.of(actor, data, lit=reflectivity < 1.0)
 
     @classmethod
     def check(cls, actor: vtkActor, data: vtkDataSet, options: ReflectionOptions) -> None:
@@ -99,7 +105,7 @@ class ShadedMethod(Method):
             self.actor,
             eye_to_map=eye_to_map,
             parallel=parallel,
-            reflectivity=self.options.reflectivity,
+            reflectivity=self.reflectivity,
             scale=scale,
         )
 

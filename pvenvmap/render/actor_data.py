@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 import pyvista as pv
+from vtkmodules.util.numpy_support import vtk_to_numpy
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -109,12 +110,17 @@ def world_surface(actor: vtkActor) -> pv.PolyData:
     mesh.point_data[POINT_IDS] = np.arange(mesh.n_points)
     mesh.cell_data[CELL_IDS] = np.arange(mesh.n_cells)
     if not isinstance(mesh, pv.PolyData):
-        mesh = mesh.extract_surface()
+        mesh = mesh.extract_surface(algorithm="dataset_surface")
     mesh = mesh.triangulate()
     if "Normals" not in mesh.point_data:
-        mesh = mesh.compute_normals(
-            cell_normals=False, split_vertices=False, auto_orient_normals=False
-        )
+        given = mesh.GetPointData().GetNormals()
+        if given is not None:
+            # Normals under another name (a tube's "TubeNormals"): the ones VTK shades with.
+            mesh.point_data["Normals"] = vtk_to_numpy(given).copy()
+        else:
+            mesh = mesh.compute_normals(
+                cell_normals=False, split_vertices=False, auto_orient_normals=False
+            )
     return mesh.transform(matrix_to_numpy(actor.GetMatrix()), inplace=False)
 
 
@@ -164,7 +170,6 @@ def encloses(surface: pv.PolyData, point: ArrayLike) -> bool:
 
 def world_points(actor: vtkActor) -> np.ndarray:
     """``(n, 3)`` world coordinates of the points ``actor`` draws (its transform applied)."""
-    from vtkmodules.util.numpy_support import vtk_to_numpy
 
     data = mapper_input(actor)
     if data is None or not hasattr(data, "GetPoints") or data.GetPoints() is None:
@@ -291,7 +296,7 @@ def far_side_actor(actor: vtkActor) -> vtkActor | None:
     source.DeepCopy(data)
     surface = pv.wrap(source)
     if not isinstance(surface, pv.PolyData):
-        surface = surface.extract_surface()
+        surface = surface.extract_surface(algorithm="dataset_surface")
     surface = surface.triangulate()  # strips too
     if surface.n_cells == 0:
         return None

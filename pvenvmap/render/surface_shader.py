@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .vtk_classes import VTK_FLAT
+from .vtk_classes import VTK_FLAT, VTK_SURFACE
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
@@ -137,6 +137,23 @@ def shade(env_expression: str, variant: ShaderVariant) -> str:
 """
         + tail
     )
+
+
+WIRE_REFLECTIVITY = 0.5
+"""The most of a wire or point mirror's colour that is reflection.
+
+A mirror drawn as wires (``style="wireframe"``) or points reflects in every
+wire; at full reflectivity a wire reflecting the background is the background's
+colour and the wires vanish.  Half their own lit colour keeps them visible.
+"""
+
+
+def mirror_reflectivity(actor: vtkActor, requested: float) -> float:
+    """How much of the reflector's colour is its reflection: ``requested``
+    (the ``reflectivity`` option), at most :data:`WIRE_REFLECTIVITY` for wires and points."""
+    if actor.GetProperty().GetRepresentation() != VTK_SURFACE:
+        return min(float(requested), WIRE_REFLECTIVITY)
+    return float(requested)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -54,18 +54,30 @@ def test_auto_draws_a_floor_with_the_planar_mirror():
     assert error["method"] == "planar" and error["psnr"] >= 35.0
 
 
-def test_seen_from_behind_the_mirror_shows_its_plain_surface(make_plotter):
-    images = []
-    for reflective in (True, False):
+def test_seen_from_behind_the_mirror_reflects_what_is_on_that_side(make_plotter):
+    """VTK draws both sides of a surface, so the mirror reflects on the camera's side: a
+    cube below the floor seen from below is the cube above seen from above, mirrored."""
+
+    def shot(*, below, reflect):
+        sign = -1.0 if below else 1.0
         pl = make_plotter(window_size=SIZE)
-        pl.add_mesh(pv.Cube(center=(0, 0, 1.5)), color="red", lighting=False)
-        options = {"method": "planar"} if reflective else False
+        pl.background_color = "white"
+        pl.add_mesh(pv.Cube(center=(0, 0, 1.5 * sign)), color="red", lighting=False)
+        options = {"method": "planar"} if reflect else False
         pl.add_mesh(pv.Plane(i_size=6, j_size=6), color="tan", dynamic_reflection=options)
-        pl.camera_position = [(3.0, -4.0, -3.0), (0, 0, 0), (0, 0, 1)]
+        pl.camera_position = [(3.0, -4.0, 3.0 * sign), (0, 0, 0), (0, 0, sign)]
         pl.reset_camera_clipping_range()
         pl.render()
-        images.append(pl.screenshot().astype(int))
-    assert np.abs(images[0] - images[1]).max() <= 3
+        return pl.screenshot().astype(int)
+
+    def red(image):
+        return int(np.count_nonzero((image[..., 0] > 150) & (image[..., 1] < 80)))
+
+    above, from_below = shot(below=False, reflect=True), shot(below=True, reflect=True)
+    plain_below = shot(below=True, reflect=False)
+    assert red(from_below) > red(plain_below) + 200, "no reflection of the cube below"
+    differ = np.abs(from_below - above[:, ::-1]).max(axis=2) > 40
+    assert differ.mean() < 0.02, f"{differ.mean():.1%} of the pixels differ"
 
 
 def test_planar_refuses_a_curved_mesh_and_names_the_way_out(make_plotter):
