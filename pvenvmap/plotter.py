@@ -22,7 +22,7 @@ from pyvista.plotting.renderer import Renderer
 from . import diagnostics
 from .options import ReflectionOptions, parse_options
 from .reflector import DynamicReflection
-from .render.actor_data import eye_to_world, surface_cell_count
+from .render.actor_data import eye_to_world, surface_problem
 
 if TYPE_CHECKING:
     from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
@@ -268,6 +268,23 @@ def _actor_name(actor: vtkActor) -> str:
     return f"actor {name!r}" if name else f"actor {actor.GetClassName()} at {hex(id(actor))}"
 
 
+SPLIT_EDGES_UP_TO = 100_000
+"""Cells up to which ``dynamic_reflection`` splits sharp edges by default.
+
+Averaged across a sharp edge, point normals bend the reflection in the band of facets
+beside it; with more cells than this the band is a facet or two of a fine mesh, while
+splitting (``vtkPolyDataNormals``) costs about 0.45 s for a million triangles, again
+on every frame a deforming mesh changes.
+"""
+
+
+def _cell_count(mesh: Any) -> int:
+    """Cells of what ``add_mesh`` was given: 0 where it cannot tell (an algorithm)."""
+    if hasattr(mesh, "IsA") and mesh.IsA("vtkDataSet"):
+        return int(mesh.GetNumberOfCells())
+    return 0
+
+
 def check_mesh(mesh: Any) -> None:
     """Refuse, before anything is added, a mesh that cannot be a mirror.
 
@@ -298,12 +315,9 @@ def check_mesh(mesh: Any) -> None:
         data = pv.wrap(mesh) if not isinstance(mesh, (list, tuple)) else None
     else:
         return
-    if data is not None and data.GetNumberOfCells() and surface_cell_count(data) == 0:
-        raise ValueError(
-            "dynamic_reflection needs a surface (polygons, triangle strips or 2D/3D cells); "
-            f"this {type(data).__name__} has {data.GetNumberOfCells()} cells, none of them a "
-            "surface (points or lines cannot mirror anything)"
-        )
+    problem = surface_problem(data) if data is not None else None
+    if problem is not None:
+        raise ValueError(f"dynamic_reflection: {problem}")
 
 
 def enable() -> None:
@@ -318,13 +332,15 @@ def enable() -> None:
         options = parse_options(dynamic_reflection)
         if options is None:
             return original(self, *args, **kwargs)
-        check_mesh(args[0] if args else kwargs.get("mesh"))
+        mesh = args[0] if args else kwargs.get("mesh")
+        check_mesh(mesh)
         if "smooth_shading" not in kwargs and "split_sharp_edges" not in kwargs:
             # A mirror needs interpolated normals (flat facets break the
             # image), but averaged across a sharp edge they bend a flat
-            # face's reflection: split there.
+            # face's reflection: split there, where facets are large enough
+            # for the bend to show (docs/reliability.md).
             kwargs["smooth_shading"] = True
-            kwargs["split_sharp_edges"] = True
+            kwargs["split_sharp_edges"] = _cell_count(mesh) <= SPLIT_EDGES_UP_TO
         state = _PlotterState(self)
         actor = original(self, *args, **kwargs)
         try:

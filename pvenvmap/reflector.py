@@ -118,6 +118,8 @@ class DynamicReflection:
         self._props_state: tuple = ()
         self._drawn: tuple = ([], (1e-3, 1.0))
         self._checked_key = None
+        self._points_key = None
+        self._points_problem: str | None = None
         self._others: list[DynamicReflection] = []
         self.checks.warn_shape()
 
@@ -301,6 +303,7 @@ class DynamicReflection:
             # waits for the mesh to be refilled (its data change recaptures).
             self.face_view(eye_to_world)
             return
+        self._check_points(data)
         props = scene_props(self.renderer, exclude=(self.actor,))
         self._switch_method_if_chosen(data, props)
         self.method.update_shading(data)
@@ -320,6 +323,16 @@ class DynamicReflection:
         if self._pending_views:
             self._capture_some(props, lights, face_size)
         self.face_view(eye_to_world)
+
+    def _check_points(self, data: vtkDataSet) -> None:
+        """Refuse to update from points that are not finite (a deformation gone wrong): the
+        caller reports it once and shows the last map until the points are finite again."""
+        key = (data.__this__, data.GetMTime())
+        if key != self._points_key:
+            self._points_problem = actor_data.surface_problem(data)
+            self._points_key = key
+        if self._points_problem is not None:
+            raise ValueError(self._points_problem)
 
     def _capture_some(
         self, props: Sequence[vtkProp3D], lights: Sequence[vtkLight], face_size: int
@@ -445,10 +458,7 @@ def check_reflector(actor: Any):
             f"a reflector must draw a single data set; its mapper ({mapper.GetClassName()}) "
             "has none"
         )
-    if data.GetNumberOfCells() and actor_data.surface_cell_count(data) == 0:
-        raise ValueError(
-            "a reflector needs a surface (polygons, triangle strips or 2D/3D cells); this "
-            f"{data.GetClassName()} has {data.GetNumberOfCells()} cells, none of them a surface "
-            "(points or lines cannot mirror anything)"
-        )
+    problem = actor_data.surface_problem(data)
+    if problem is not None:
+        raise ValueError(problem)
     return data

@@ -140,6 +140,17 @@ def _mesh_of_type(kind):
         return source
     if kind == "multiblock":
         return pv.MultiBlock([sphere])
+    if kind == "points, no cells":
+        cloud = pv.PolyData()
+        cloud.points = sphere.points
+        return cloud
+    if kind == "inf points":
+        sphere.points[0] = np.inf
+        return sphere
+    if kind == "unstructured, flat shading":
+        # 3D cells: PyVista warns that extract_surface's default for them will change
+        grid = pv.ImageData(dimensions=(4, 4, 4), spacing=(0.5, 0.5, 0.5), origin=(-0.75,) * 3)
+        return grid.cast_to_unstructured_grid()
     raise AssertionError(kind)
 
 
@@ -199,6 +210,9 @@ def test_a_reflector_reflects_whatever_its_mapper_is_given(state):
         ("lines", ValueError),
         ("verts", ValueError),
         ("multiblock", TypeError),
+        ("points, no cells", ValueError),
+        ("inf points", ValueError),
+        ("unstructured, flat shading", None),
     ],
 )
 @pytest.mark.parametrize("scalars", [False, True])
@@ -210,12 +224,15 @@ def test_every_mesh_type_reflects_or_is_refused_leaving_the_plotter_as_it_was(ki
     if scalars and kind not in ("algorithm", "multiblock"):
         mesh["values"] = np.arange(mesh.n_points, dtype=float)
         kwargs["scalars"] = "values"
+    if kind == "unstructured, flat shading":
+        # the mapper then draws the UnstructuredGrid itself: pvenvmap extracts its surface
+        kwargs["smooth_shading"] = False
     before = _plotter_state(pl)
     if error is None:
         actor = pl.add_mesh(mesh, dynamic_reflection=True, **kwargs)
         assert _shows_the_environment(pl, actor)
     else:
-        with pytest.raises(error, match=r"single mesh|needs a surface"):
+        with pytest.raises(error, match=r"single mesh|needs a surface|needs surface cells|finite"):
             pl.add_mesh(mesh, dynamic_reflection=True, **kwargs)
         assert _plotter_state(pl) == before
         _frame(pl)  # and it still draws, without errors
@@ -558,3 +575,101 @@ def test_a_scaled_screenshot_of_a_planar_mirror_renders_it_once_per_tile_at_most
     pl.close()
     halved = big.reshape(SIZE, 2, SIZE, 2, 3).mean(axis=(1, 3))
     assert np.mean(np.abs(halved - small).max(axis=2) > 40) < 0.03
+
+
+def test_a_deformation_to_inf_is_reported_once_and_the_last_map_stays():
+    pl = _environment_plotter()
+    mesh = pv.Sphere()
+    actor = pl.add_mesh(mesh, dynamic_reflection=True, name="mirror")
+    assert _shows_the_environment(pl, actor)
+    good = mesh.points.copy()
+    mesh.points[0] = np.nan
+    with pytest.warns(RuntimeWarning, match="'mirror' could not be updated.*finite") as caught:
+        _frame(pl)
+        _frame(pl)
+    assert len(caught) == 1
+    assert "actor 'mirror'" in pl.reflections.faults
+    mesh.points[:] = good
+    _frame(pl)
+    assert not pl.reflections.faults
+    pl.close()
+
+
+def test_a_tube_with_its_own_normals_reflects():
+    """A tube names its point normals "TubeNormals"; with smooth_shading=True they are the
+    ones VTK shades with, and the shape check used them (it recomputed and failed)."""
+    points = np.column_stack(
+        [np.linspace(-1, 1, 30), 0.3 * np.sin(np.linspace(0, 6, 30)), 0 * np.zeros(30)]
+    )
+    tube = pv.lines_from_points(points).tube(radius=0.3)
+    assert "TubeNormals" in tube.point_data
+    pl = _environment_plotter()
+    actor = pl.add_mesh(tube, smooth_shading=True, dynamic_reflection=True)
+    assert _shows_the_environment(pl, actor)
+    pl.close()
+
+
+@pytest.mark.parametrize("style", ["wireframe", "points"])
+@pytest.mark.parametrize("method", ["spheremap", "localized"])
+def test_a_wire_or_point_mirror_stays_visible_and_reflects(style, method):
+    """At full reflectivity a wire reflecting the background is the background: wires and
+    points keep half their own colour."""
+
+    def shot(reflect):
+        pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
+        pl.background_color = "white"
+        pl.add_mesh(pv.Cube(center=(0, -4, 0), x_length=8, z_length=8), color="red", lighting=False)
+        options = {"method": method} if reflect else False
+        pl.add_mesh(
+            pv.Sphere(), style=style, color="black", point_size=3, dynamic_reflection=options
+        )
+        pl.camera_position = [(0, -3, 0), (0, 0, 0), (0, 0, 1)]
+        image = pl.screenshot().astype(int)
+        pl.close()
+        return image
+
+    plain, mirror = shot(False), shot(True)
+    drawn = plain.min(axis=2) < 200
+    visible = mirror.min(axis=2) < 200
+    assert visible.sum() > 0.6 * drawn.sum(), (visible.sum(), drawn.sum())
+    # the wires at the centre reflect the red wall behind the camera: redder than grey
+    centre = mirror[SIZE // 2 - 8 : SIZE // 2 + 8, SIZE // 2 - 8 : SIZE // 2 + 8][
+        visible[SIZE // 2 - 8 : SIZE // 2 + 8, SIZE // 2 - 8 : SIZE // 2 + 8]
+    ]
+    assert (centre[:, 0] - centre[:, 1]).mean() > 30
+
+
+def test_a_large_mesh_is_smooth_shaded_without_splitting_its_edges():
+    """Splitting costs ~0.45 s for a million triangles, on every frame it deforms."""
+    from pvenvmap.plotter import SPLIT_EDGES_UP_TO
+
+    pl = _environment_plotter()
+    small = pl.add_mesh(pv.Cube(center=(0, 0, 2)), dynamic_reflection=True)
+    big_mesh = pv.Sphere(theta_resolution=400, phi_resolution=200)
+    assert big_mesh.n_cells > SPLIT_EDGES_UP_TO
+    big = pl.add_mesh(big_mesh, dynamic_reflection=True)
+    pl.screenshot()
+    # a cube's 8 corners split into 24 points; the big sphere keeps its points
+    assert small.mapper.dataset.n_points == 24
+    assert big.mapper.dataset.n_points == big_mesh.n_points
+    assert big.prop.interpolation.name != "FLAT"
+    pl.close()
+
+
+def test_the_readme_names_attributes_a_reflection_has():
+    """Every ``plotter.reflections[actor].NAME`` the README mentions exists."""
+    import re
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    paths = set(re.findall(r"plotter\.reflections\[actor\]((?:\.\w+)+)", readme))
+    assert paths
+    pl = _environment_plotter()
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
+    reflection = pl.reflections[actor]
+    for path in sorted(paths):
+        value = reflection
+        for name in path.strip(".").split("."):
+            assert hasattr(value, name), f"README: plotter.reflections[actor]{path}"
+            value = getattr(value, name)
+    pl.close()

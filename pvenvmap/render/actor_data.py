@@ -96,6 +96,32 @@ def surface_cell_count(data: vtkDataSet) -> int:
     return int(np.isin(cell_types, surface_types).sum())
 
 
+def surface_problem(data: vtkDataSet) -> str | None:
+    """Why ``data`` cannot be a mirror, or ``None``: it has cells but none a surface, points
+    but no cells at all, or points that are not finite.  An empty data set has none."""
+    kind = data.GetClassName().removeprefix("vtk")
+    cells = data.GetNumberOfCells()
+    if cells and surface_cell_count(data) == 0:
+        return (
+            "a reflector needs a surface (polygons, triangle strips or 2D/3D cells); this "
+            f"{kind} has {cells} cells, none of them a surface (points or lines cannot "
+            "mirror anything)"
+        )
+    points = data.GetNumberOfPoints()
+    if points and not cells:
+        return (
+            f"a reflector needs surface cells; this {kind} has {points} points and no cells "
+            "(a point cloud cannot mirror anything: reconstruct a surface first, e.g. "
+            "delaunay_2d() or reconstruct_surface())"
+        )
+    if points and hasattr(data, "GetPoints") and data.GetPoints() is not None:
+        coordinates = vtk_to_numpy(data.GetPoints().GetData())
+        bad = int(np.count_nonzero(~np.isfinite(coordinates).all(axis=1)))
+        if bad:
+            return f"a reflector's points must be finite; {bad} of this {kind}'s {points} are inf or nan"
+    return None
+
+
 POINT_IDS = "pvenvmap_point_ids"
 CELL_IDS = "pvenvmap_cell_ids"
 

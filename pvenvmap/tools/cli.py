@@ -128,13 +128,47 @@ def readable_file(path: str) -> str:
 
 
 def writable_file(path: str) -> str:
-    """Check that a file can be written at ``path`` (its folder exists and is writable)."""
-    folder = Path(path).parent
-    if Path(path).is_dir():
+    """Check that a file can be written at ``path``: its folder exists and takes a new file.
+
+    Tried, not judged from permission bits: root may "write" in ``/proc`` and still fail.
+    """
+    target = Path(path)
+    if target.is_dir():
         raise argparse.ArgumentTypeError(f"{path!r} is a folder, not a file")
-    if not folder.is_dir() or not os.access(folder, os.W_OK):
+    folder = target.parent
+    if not folder.is_dir():
         raise argparse.ArgumentTypeError(f"{path!r}: no writable folder {str(folder)!r}")
+    existed = target.exists()
+    try:
+        with open(target, "ab"):
+            pass
+    except OSError as error:
+        raise argparse.ArgumentTypeError(
+            f"{path!r}: no writable folder {str(folder)!r} ({error.strerror})"
+        ) from None
+    if not existed:
+        target.unlink()
     return path
+
+
+IMAGE_SUFFIXES = (".png", ".jpeg", ".jpg", ".bmp", ".tif", ".tiff")
+"""What ``Plotter.screenshot`` writes."""
+
+
+def image_file(path: str) -> str:
+    """A writable file whose suffix names an image format ``screenshot`` writes."""
+    if Path(path).suffix.lower() not in IMAGE_SUFFIXES:
+        raise argparse.ArgumentTypeError(
+            f"{path!r}: not an image file name; use one of {', '.join(IMAGE_SUFFIXES)}"
+        )
+    return writable_file(path)
+
+
+def gif_file(path: str) -> str:
+    """A writable file ending in ``.gif``."""
+    if Path(path).suffix.lower() != ".gif":
+        raise argparse.ArgumentTypeError(f"{path!r}: a GIF's name ends in .gif")
+    return writable_file(path)
 
 
 def main(argv=None) -> int:
@@ -149,10 +183,13 @@ def main(argv=None) -> int:
         "demo", help="render the built-in scene to an image (and a window if there is a display)"
     )
     demo.add_argument(
-        "--output", default="pvenvmap-demo.png", type=writable_file, help="PNG to write"
+        "--output",
+        default="pvenvmap-demo.png",
+        type=image_file,
+        help="image to write (.png, .jpg, .bmp or .tif)",
     )
     demo.add_argument(
-        "--gif", default=None, type=writable_file, help="also write an orbit GIF here"
+        "--gif", default=None, type=gif_file, help="also write an orbit GIF here"
     )
     demo.add_argument("--method", default="auto", choices=("auto", *METHODS))
     demo.add_argument(
