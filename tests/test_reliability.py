@@ -535,10 +535,8 @@ def _tiled_scene(method):
     pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
     pl.add_mesh(pv.Cube(center=(3, 0, 0)), color="red")
     pl.add_mesh(pv.Sphere(center=(0, 3, 0), radius=0.5), color="blue")
-    if method == "planar":
-        mirror = pv.Plane(center=(0, 0, -1), i_size=5, j_size=5)
-    else:
-        mirror = pv.Sphere()
+    flat = method == "planar"
+    mirror = pv.Plane(center=(0, 0, -1), i_size=5, j_size=5) if flat else pv.Sphere()
     actor = pl.add_mesh(mirror, dynamic_reflection={"method": method})
     pl.camera_position = [(5, -5, 3), (0, 0, 0), (0, 0, 1)]
     return pl, pl.reflections[actor]

@@ -118,7 +118,10 @@ def surface_problem(data: vtkDataSet) -> str | None:
         coordinates = vtk_to_numpy(data.GetPoints().GetData())
         bad = int(np.count_nonzero(~np.isfinite(coordinates).all(axis=1)))
         if bad:
-            return f"a reflector's points must be finite; {bad} of this {kind}'s {points} are inf or nan"
+            return (
+                f"a reflector's points must be finite; {bad} of this {kind}'s {points} are "
+                "inf or nan"
+            )
     return None
 
 

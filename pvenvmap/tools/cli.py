@@ -188,9 +188,7 @@ def main(argv=None) -> int:
         type=image_file,
         help="image to write (.png, .jpg, .bmp or .tif)",
     )
-    demo.add_argument(
-        "--gif", default=None, type=gif_file, help="also write an orbit GIF here"
-    )
+    demo.add_argument("--gif", default=None, type=gif_file, help="also write an orbit GIF here")
     demo.add_argument("--method", default="auto", choices=("auto", *METHODS))
     demo.add_argument(
         "--mesh", default=None, type=readable_file, help="a mesh file to use as the mirror"
