@@ -112,6 +112,7 @@ class SceneChecks:
         self.solved: frozenset[str] = frozenset()
         """Warning causes the reflection's method gets right (``Method.exact_for``)."""
         self.self_seen = 0.0
+        self.closed = True  # whether the last shape check found the surface closed
         self._shape = ShapeCheck()
 
     def check_scene(self, props: Sequence[vtkProp3D], centroid: np.ndarray, radius: float) -> None:
@@ -144,7 +145,7 @@ class SceneChecks:
             return
         if self._shape.needs_full_check(data):
             self.check_shape(warn=warn)
-            self._shape.record(data)
+            self._shape.record(data, closed=self.closed)
 
     @property
     def concave(self) -> bool:
@@ -157,10 +158,11 @@ class SceneChecks:
         # Cast about the reflector's own centre: far from the origin, world
         # coordinates leave too few digits for the rays' start offset.
         surface.points = surface.points - np.asarray(surface.center)
+        self.closed = shape.is_closed(surface.regular_faces)
         seen = shape.self_visibility(
             surface.points,
             surface.point_data["Normals"],
-            closed=surface.n_open_edges == 0,
+            closed=self.closed,
             cast=actor_data.ray_caster(surface),
         )
         self.self_seen = seen
@@ -236,13 +238,14 @@ class ShapeCheck:
         self._data_mtime = data.GetMTime()
         return score > max(self.GROWTH * self._score, self.FLOOR)
 
-    def record(self, data: vtkDataSet) -> None:
-        """Remember the shape a full check has just judged."""
+    def record(self, data: vtkDataSet, *, closed: bool) -> None:
+        """Remember the shape a full check has just judged (``closed``: whether it found the
+        surface closed)."""
         self._topology = self._topology_key(data)
         self._data_mtime = data.GetMTime()
         n = data.GetNumberOfPoints()
         self._sample = np.unique(np.linspace(0, n - 1, min(200, n)).astype(int))
-        self._closed = _is_closed(data)
+        self._closed = closed
         self._score = self._sample_score(data) or 0.0
 
     def _sample_score(self, data: vtkDataSet) -> float | None:
@@ -250,16 +253,6 @@ class ShapeCheck:
         if normals is None:
             return None
         return shape.tangent_plane_score(points, normals, closed=self._closed)
-
-
-def _is_closed(data: vtkDataSet) -> bool:
-    import pyvista as pv
-
-    mesh = pv.wrap(data)
-    surface = (
-        mesh if isinstance(mesh, pv.PolyData) else mesh.extract_surface(algorithm="dataset_surface")
-    )
-    return surface.n_open_edges == 0
 
 
 def _sampled_points_and_normals(data: vtkDataSet, sample: ArrayLike):

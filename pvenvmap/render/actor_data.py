@@ -140,7 +140,8 @@ def world_surface(actor: vtkActor) -> pv.PolyData:
     mesh.cell_data[CELL_IDS] = np.arange(mesh.n_cells)
     if not isinstance(mesh, pv.PolyData):
         mesh = mesh.extract_surface(algorithm="dataset_surface")
-    mesh = mesh.triangulate()
+    if not mesh.is_all_triangles:
+        mesh = mesh.triangulate()
     if "Normals" not in mesh.point_data:
         given = mesh.GetPointData().GetNormals()
         if given is not None:

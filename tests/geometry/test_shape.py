@@ -1,0 +1,55 @@
+"""The shape checks' pure parts: closure and flatness, against slower references."""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.spatial import ConvexHull
+
+from pvenvmap.geometry import mirror, shape
+
+
+def _edge_counts(triangles: np.ndarray) -> np.ndarray:
+    """How many triangles share each edge: the slow, obvious reference."""
+    edges = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
+    _, counts = np.unique(np.sort(edges, axis=1), axis=0, return_counts=True)
+    return counts
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.integers(8, 200),
+    st.integers(0, 2**32 - 1),
+    st.integers(0, 5),
+    st.booleans(),
+)
+def test_a_mesh_is_closed_exactly_when_every_edge_has_two_triangles(n, seed, removed, duplicate):
+    points = np.random.default_rng(seed).normal(size=(n, 3))
+    triangles = ConvexHull(points).simplices  # a closed surface
+    rng = np.random.default_rng(seed + 1)
+    if removed:
+        triangles = np.delete(triangles, rng.choice(len(triangles), removed, replace=False), 0)
+    if duplicate:  # a third triangle on some edge: non-manifold, as vtkFeatureEdges counts it
+        triangles = np.vstack([triangles, triangles[:1]])
+        triangles[-1, 2] = n + 1 if triangles[-1, 2] != n + 1 else n + 2
+    expected = bool(np.all(_edge_counts(triangles) == 2))
+    assert shape.is_closed(triangles) == expected
+    assert shape.is_closed(triangles[:, ::-1]) == expected  # winding does not matter
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(3, 500), st.integers(0, 2**32 - 1), st.floats(0.0, 0.2))
+def test_the_plane_fit_agrees_with_the_svd(n, seed, bump):
+    rng = np.random.default_rng(seed)
+    points = rng.uniform(-1, 1, size=(n, 3)) * [3.0, 2.0, bump] + [10.0, -5.0, 2.0]
+    try:
+        center, normal, deviation = mirror.fit_plane(points)
+    except ValueError:
+        return  # too few independent points
+    centred = points - points.mean(axis=0)
+    reference = np.linalg.svd(centred, full_matrices=False)[2][-1]
+    extent = np.linalg.norm(points.max(axis=0) - points.min(axis=0))
+    assert np.allclose(center, points.mean(axis=0))
+    assert abs(abs(normal @ reference) - 1.0) < 1e-6
+    assert abs(deviation - np.max(np.abs(centred @ reference)) / extent) < 1e-6
