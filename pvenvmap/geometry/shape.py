@@ -33,8 +33,11 @@ again is an inside that no camera outside can see (a sphere with a hole, a
 scanned model open at its base); it is left out of the concavity check."""
 
 
-def bounds_distance(point: ArrayLike, bounds: ArrayLike) -> float:
-    """Distance from ``point`` to an axis-aligned box (0 inside; inf if empty)."""
+def bounds_distance(point: ArrayLike, bounds: ArrayLike | None) -> float:
+    """Distance from ``point`` to an axis-aligned box (0 inside; inf if empty or ``None``:
+    a prop without bounds, such as a skybox, is infinitely far)."""
+    if bounds is None:
+        return np.inf
     c = np.asarray(point, dtype=float)
     lo, hi = np.array(bounds[0::2], float), np.array(bounds[1::2], float)
     if not np.all(np.isfinite(lo)) or np.any(lo > hi):

@@ -215,15 +215,16 @@ def disc_subdivisions(requested: int | str, face_size: int, map_size: int) -> in
     return int(requested)
 
 
-def face_pixels_across(centroid: ArrayLike, bounds: ArrayLike, face_size: int) -> float:
+def face_pixels_across(centroid: ArrayLike, bounds: ArrayLike | None, face_size: int) -> float:
     """Approximate extent (pixels) of a bounded actor in a 90-degree face.
 
     Parameters
     ----------
     centroid : (3,) float
         The capture position.
-    bounds : (6,) float
-        The actor's VTK bounds; its bounding sphere is what is measured.
+    bounds : (6,) float or None
+        The actor's VTK bounds; its bounding sphere is what is measured.  ``None``
+        (no bounds: a skybox) gives ``inf``.
     face_size : int
 
     Returns
@@ -232,6 +233,8 @@ def face_pixels_across(centroid: ArrayLike, bounds: ArrayLike, face_size: int) -
         ``inf`` when the capture point is inside the actor's bounding
         sphere (it may fill every face).
     """
+    if bounds is None:
+        return math.inf  # no bounds (a skybox): it may fill every face
     b = np.asarray(bounds, dtype=float)
     center = 0.5 * (b[0::2] + b[1::2])
     radius = 0.5 * float(np.linalg.norm(b[1::2] - b[0::2]))
@@ -267,8 +270,8 @@ def clipping_range(
     ----------
     centroid : (3,) float
         Capture position.
-    bounds_list : list of (6,) float
-        VTK bounds of the props to be captured.
+    bounds_list : list of (6,) float or None
+        VTK bounds of the props to be captured (``None`` for a prop without bounds).
     scale : float, default: 1.0
         ``tan(fov / 2)`` of the faces.  A point at distance ``D`` inside a
         face's frustum has depth at least ``D / sqrt(1 + 2 scale**2)`` (it can
@@ -289,7 +292,8 @@ def clipping_range(
     (1.1432, 3.3498)
     """
     c = np.asarray(centroid, dtype=float)
-    b = np.asarray(list(bounds_list), dtype=float).reshape(-1, 6)
+    # None: a prop without bounds (a skybox, drawn at the far plane whatever the range)
+    b = np.asarray([x for x in bounds_list if x is not None], dtype=float).reshape(-1, 6)
     lo, hi = b[:, 0::2], b[:, 1::2]
     valid = np.all(np.isfinite(b), axis=1) & np.all(lo <= hi, axis=1)
     lo, hi = lo[valid], hi[valid]

@@ -1,0 +1,77 @@
+"""What shows behind the objects: a skybox in the mirror, overlays kept out of it."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import pyvista as pv
+
+import pvenvmap  # noqa: F401
+
+COLOURS = [(255, 0, 0), (0, 255, 0), (0, 0, 255), (255, 255, 0), (0, 255, 255), (255, 0, 255)]
+DIRECTIONS = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]
+SIZE = 200
+
+
+@pytest.fixture(scope="module")
+def skybox_texture():
+    faces = [pv.Texture(np.tile(np.array(c, np.uint8), (4, 4, 1))).to_image() for c in COLOURS]
+    return pv.Texture(faces)
+
+
+def _seen_directly(texture, direction):
+    pl = pv.Plotter(off_screen=True, window_size=(64, 64))
+    pl.add_actor(texture.to_skybox())
+    up = (0, 0, 1) if direction[2] == 0 else (0, 1, 0)
+    pl.camera_position = [(0, 0, 0), direction, up]
+    colour = pl.screenshot()[32, 32].astype(int)
+    pl.close()
+    return colour
+
+
+@pytest.mark.parametrize("method", ["auto", "spheremap", "cubemap", "localized"])
+def test_a_skybox_shows_in_the_mirror_in_each_reflected_direction(skybox_texture, method):
+    """A skybox has no bounds (``GetBounds()`` is None): it broke ``add_mesh``; it is
+    drawn by the captures like any prop, at infinity."""
+    expected = {d: _seen_directly(skybox_texture, d) for d in DIRECTIONS}
+    pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
+    pl.add_actor(skybox_texture.to_skybox())
+    pl.add_mesh(
+        pv.Sphere(radius=1.0, theta_resolution=60, phi_resolution=60),
+        dynamic_reflection={"method": method},
+    )
+    pl.camera_position = [(0, -6, 0), (0, 0, 0), (0, 0, 1)]
+    pl.camera.view_angle = 30.0
+    image = pl.screenshot().astype(int)
+    pl.close()
+    half = SIZE // 2
+    # On screen the sphere's radius is about 0.33 * SIZE / 2 px: where its normal is n, a
+    # ray from the camera reflects to r = d - 2 (d . n) n.
+    radius_px = SIZE / 2 / np.tan(np.radians(15.0)) / np.sqrt(35.0)
+    probes = {
+        (0, -1, 0): (half, half),  # the centre reflects back at the camera
+        (0, 0, 1): (half - int(0.8 * radius_px), half),  # near the top rim: up
+        (0, 0, -1): (half + int(0.8 * radius_px), half),  # near the bottom rim: down
+        (1, 0, 0): (half, half + int(0.8 * radius_px)),  # right rim: +x
+        (-1, 0, 0): (half, half - int(0.8 * radius_px)),  # left rim: -x
+    }
+    for direction, (row, column) in probes.items():
+        got = image[row, column]
+        assert np.abs(got - expected[direction]).max() < 40, (direction, got, expected[direction])
+
+
+def test_overlays_and_props_without_bounds_never_break_a_capture_or_show_in_it(skybox_texture):
+    pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
+    pl.background_color = "white"
+    pl.add_actor(skybox_texture.to_skybox())
+    pl.add_text("TEXT", font_size=40, color="black")
+    pl.add_axes()
+    cube = pv.Cube(center=(3, 0, 0))
+    cube.cell_data["values"] = np.arange(6.0)
+    pl.add_mesh(cube, scalars="values", cmap="autumn", lighting=False, show_scalar_bar=True)
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection={"method": "cubemap", "resolution": 64})
+    pl.screenshot()
+    atlas = pl.reflections[actor].images()["atlas"].astype(int)
+    pl.close()
+    # the text is black and the sky has no black: none of it in the faces
+    assert np.count_nonzero(atlas.max(axis=2) < 30) == 0
