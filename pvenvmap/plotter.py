@@ -206,6 +206,22 @@ class Reflections:
             view = eye_to_world(renderer)
             for reflection in mine:
                 reflection.face_view(view)
+        # A capture this frame drew the reflectors with face cameras: none is still.
+        still = not any(r.captured_this_frame for r in mine)
+        for reflection in mine:
+            key = id(reflection.actor)
+            if key in self._faults:
+                continue
+            try:
+                reflection.before_main_view(still=still)
+            except Exception as error:
+                self._faults[key] = f"{type(error).__name__}: {error}"
+                warnings.warn(
+                    f"the dynamic reflection on {_actor_name(reflection.actor)} could not be "
+                    f"drawn from its last frame ({self._faults[key]})",
+                    RuntimeWarning,
+                    stacklevel=diagnostics.user_stacklevel(),
+                )
 
     @property
     def faults(self) -> dict:

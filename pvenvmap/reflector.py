@@ -120,6 +120,7 @@ class DynamicReflection:
         self._checked_key = None
         self._points_key = None
         self._points_problem: str | None = None
+        self.captured_this_frame = False
         self._others: list[DynamicReflection] = []
         self.checks.warn_shape()
 
@@ -295,6 +296,7 @@ class DynamicReflection:
             one's capture, and their lookups are turned to each capture camera.
         """
         self._others = [o for o in others if o is not self]
+        self.captured_this_frame = False
         eye_to_world = actor_data.eye_to_world(self.renderer)
         data = actor_data.mapper_input(self.actor)
         empty = data is None or data.GetNumberOfPoints() == 0
@@ -345,6 +347,7 @@ class DynamicReflection:
             views = list(range(self.method.views))  # a new size invalidates every view
             self._pending_views = []
         job = self._job(props, lights, face_size)
+        self.captured_this_frame = True
         self.method.render_views(job, views)
         if not self._pending_views:
             self.method.finish(job)  # may render more views (localized's layers)
@@ -404,8 +407,14 @@ class DynamicReflection:
             self._map_frame.T @ eye_to_world, parallel=parallel, eye_position=eye_position
         )
 
+    def before_main_view(self, *, still: bool) -> None:
+        """The last step before the main view draws (``still``: no reflection of the
+        renderer captured anything this frame): the method may reuse what it drew last."""
+        self.method.main_view(still=still)
+
     def _before_view(self, eye_to_world: np.ndarray, eye_position: np.ndarray) -> None:
         for other in self._others:
+            other.method.before_other_view()
             other.face_view(eye_to_world, parallel=False, eye_position=eye_position)
 
     def _drawn_and_clip(

@@ -167,6 +167,13 @@ class Method:
         """Orient the lookup for a camera: ``eye_to_map`` takes its eye space to the map's;
         ``eye_position`` is where it stands (world)."""
 
+    def main_view(self, *, still: bool) -> None:
+        """Called just before the main view draws the frame, after every update and every
+        capture of the renderer's reflections; ``still``: none of them captured anything."""
+
+    def before_other_view(self) -> None:
+        """Called before another reflection's capture draws this reflector."""
+
     def images(self) -> dict[str, np.ndarray]:
         """What the method's stages hold now, as ``(h, w, 3)`` uint8 images (row 0 at the top)."""
         return {}

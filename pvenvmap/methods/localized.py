@@ -30,18 +30,20 @@ import numpy as np
 
 from ..geometry.shape import bounds_distance
 from ..geometry.sizing import clipping_range
-from ..render import surface_shader
+from ..render import screen_cache, surface_shader
 from ..render.actor_data import (
     change_key,
     encloses,
     far_side_actor,
     surface_distance,
+    touch_cameras,
     world_surface,
 )
 from ..render.cube_capture import CubeCapture
 from ..render.distance_pass import DECODE_GLSL, DistancePass
 from ..render.framebuffers import RenderTarget
 from ..render.proxies import ProxyCache
+from ..render.screen_cache import ScreenCache
 from .base import CaptureJob
 from .cubemap import CubeMapMethod, cube_lookup_glsl
 from .localized_glsl import LOCALIZED_IMPL, SEARCH_GLSL
@@ -66,10 +68,26 @@ _UNIFORMS = (
     "pvenvmapSearch",
     "pvenvmapBias",
     "pvenvmapSelfFar",
-    "pvenvmapWriteNormal",
+    "pvenvmapPass",
     "pvenvmapBackFar",
     "pvenvmapShellFar",
 )
+
+# pvenvmapPass: 0 the main view, 1 the self layer's normals, 2 the screen cache.
+_SEARCH = """
+  vec3 pvenvmapEnvColour = pvenvmapPass == 1 ? 0.5 + 0.5 * pvenvmapN
+      : pvenvmapLocalized(pvenvmapTexture, pvenvmapDistance, pvenvmapSelfTexture,
+                          pvenvmapSelfDistance, pvenvmapBackTexture, pvenvmapBackDistance,
+                          pvenvmapShellDistance, pvenvmapOrigin, pvenvmapR);
+"""
+_WRITE_CACHE = """
+  if (pvenvmapPass == 2) { gl_FragData[0] = vec4(pvenvmapEnvColour, 1.0); }
+"""
+_READ_CACHE = """
+  vec4 pvenvmapCachedColour = pvenvmapCached(pvenvmapScreen);
+  vec3 pvenvmapEnvColour = pvenvmapCachedColour.a > 0.5 ? pvenvmapCachedColour.rgb
+      : texture(pvenvmapTexture, pvenvmapCubeMap(pvenvmapR)).rgb;
+"""
 
 BACK_RATIO = 4.0
 """Objects nearer than this many reflector radii (surface distance) are left out of the
@@ -117,24 +135,43 @@ class LocalizedMethod(CubeMapMethod):
         self._self_far = 1.0
         self._centre = np.zeros(3)
         self._radius = 1.0
+        # The reflection colours of a frame where nothing changed, read back on the next.
+        self.screen = ScreenCache(self.window)
+        self._screen_installed = False  # whether the installed program reads the cache
+        self._cache_drawn = False
 
     @classmethod
     def lookup(
-        cls, variant: ShaderVariant, *, self_layer: bool = True, back_layer: bool = True
+        cls,
+        variant: ShaderVariant,
+        *,
+        self_layer: bool = True,
+        back_layer: bool = True,
+        screen: bool = False,
     ) -> list[tuple[str, str, str]]:
         """The search, compiled with the layers that are captured now (the others' code,
-        never taken, would still cost on a software rasterizer)."""
+        never taken, would still cost on a software rasterizer); or, with ``screen``, the
+        colours the search found last, read back from the screen cache (no search code at
+        all: an untaken branch to it would cost most of what it costs taken)."""
+        if screen:
+            return [
+                (
+                    "fragment",
+                    "//VTK::Light::Dec",
+                    "//VTK::Light::Dec\n" + cube_lookup_glsl() + screen_cache.READ_GLSL,
+                ),
+                (
+                    "fragment",
+                    "//VTK::Light::Impl",
+                    surface_shader.lighting(variant)
+                    + surface_shader.VIEW_AND_REFLECT
+                    + _READ_CACHE
+                    + surface_shader.shade("pvenvmapEnvColour", variant),
+                ),
+            ]
         layers = (
             f"#define PVENVMAP_SELF_LAYER {int(self_layer)}\n"
             f"#define PVENVMAP_BACK_LAYER {int(back_layer)}\n"
-        )
-        # While the self layer is captured the reflector writes its normals.
-        shade = surface_shader.shade(
-            "(pvenvmapWriteNormal == 1 ? 0.5 + 0.5 * pvenvmapN : "
-            "pvenvmapLocalized(pvenvmapTexture, pvenvmapDistance, pvenvmapSelfTexture, "
-            "pvenvmapSelfDistance, pvenvmapBackTexture, pvenvmapBackDistance, "
-            "pvenvmapShellDistance, pvenvmapOrigin, pvenvmapR))",
-            variant,
         )
         return [
             (
@@ -148,7 +185,9 @@ class LocalizedMethod(CubeMapMethod):
                 surface_shader.lighting(variant)
                 + surface_shader.VIEW_AND_REFLECT
                 + LOCALIZED_IMPL
-                + shade,
+                + _SEARCH
+                + surface_shader.shade("pvenvmapEnvColour", variant)
+                + _WRITE_CACHE,
             ),
         ]
 
@@ -163,12 +202,12 @@ class LocalizedMethod(CubeMapMethod):
         prop.SetTexture(SHELL_DISTANCE_TEXTURE, self.shell_distance.target.texture)
         # VTK declares a custom uniform only once it has a value.
         self._set_search_uniforms(np.zeros(3))
-        self.actor.GetShaderProperty().GetFragmentCustomUniforms().SetUniformi(
-            "pvenvmapWriteNormal", 0
-        )
+        self.actor.GetShaderProperty().GetFragmentCustomUniforms().SetUniformi("pvenvmapPass", 0)
+        prop.SetTexture(screen_cache.TEXTURE_NAME, self.screen.texture)
 
     def prepare(self, background) -> None:
         super().prepare(background)
+        self.screen.prepare()
         for target in (
             self.distance.target,
             self.self_distance.target,
@@ -201,15 +240,56 @@ class LocalizedMethod(CubeMapMethod):
 
     def _code_for(self, variant: ShaderVariant) -> list:
         self_layer, back_layer = self._layers
-        lookup = self.lookup(variant, self_layer=self_layer, back_layer=back_layer)
+        lookup = self.lookup(
+            variant, self_layer=self_layer, back_layer=back_layer, screen=self._screen_installed
+        )
         return surface_shader.replacements(variant, lookup)
+
+    def main_view(self, *, still: bool) -> None:
+        """Before the main view draws: on a frame where nothing changed since the last one,
+        draw the search's colours into the screen cache once and read them back from then
+        on; any change goes back to searching in the main view itself."""
+        key = (screen_cache.view_key(self.renderer, self.actor), self.views_rendered)
+        if not still or key != self.screen.key or not screen_cache.can_cache(self.actor):
+            self.screen.key = key
+            self._cache_drawn = False
+            self._read_screen(False)
+            return
+        if not self._cache_drawn:
+            self._read_screen(False)  # the search, for the cache
+            uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
+            uniforms.SetUniformi("pvenvmapPass", 2)
+            self.screen.draw(self.actor, self.renderer)
+            uniforms.SetUniformi("pvenvmapPass", 0)
+            touch_cameras(self.window)
+            self._cache_drawn = True
+        self._read_screen(True)
+
+    def _read_screen(self, screen: bool) -> None:
+        if screen != self._screen_installed:
+            self._screen_installed = screen
+            self._reinstall()
+
+    def _search_again(self) -> None:
+        """The search program back, the cache stale: another view is about to draw the
+        reflector (its pixels are not the cache's), or its own layers are."""
+        self._read_screen(False)
+        self._cache_drawn = False
+        self.screen.key = None
+
+    def before_other_view(self) -> None:
+        self._search_again()
+
+    def render_views(self, job: CaptureJob, views: list[int]) -> None:
+        self._search_again()  # the self layer draws the reflector's normals through it
+        super().render_views(job, views)
 
     def _reinstall(self) -> None:
         """The shader again, for the layers captured now."""
         if self._code is None:
             return
         code = self._code_for(self._variant)
-        surface_shader.uninstall(self.actor, self._code)
+        surface_shader.uninstall(self.actor, self._code, uniforms=False)
         surface_shader.install(self.actor, code)
         self._code = code
 
@@ -314,7 +394,7 @@ class LocalizedMethod(CubeMapMethod):
             self.face_view(eye_to_world, parallel=False, eye_position=eye_position)
 
         uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
-        uniforms.SetUniformi("pvenvmapWriteNormal", 1)
+        uniforms.SetUniformi("pvenvmapPass", 1)
         uniforms.SetUniformf("pvenvmapReflectivity", 1.0)  # nothing of its lighting mixed in
         self.self_capture.capture(
             props=[self.actor],
@@ -327,7 +407,7 @@ class LocalizedMethod(CubeMapMethod):
             clip=clip,
             before_face=turn_to,
         )
-        uniforms.SetUniformi("pvenvmapWriteNormal", 0)
+        uniforms.SetUniformi("pvenvmapPass", 0)
         uniforms.SetUniformf("pvenvmapReflectivity", self.reflectivity)
         atlas = self.self_capture.atlas
         self.self_map.ensure_size(*atlas.size)
@@ -371,8 +451,10 @@ class LocalizedMethod(CubeMapMethod):
             BACK_TEXTURE,
             BACK_DISTANCE_TEXTURE,
             SHELL_DISTANCE_TEXTURE,
+            screen_cache.TEXTURE_NAME,
         ):
             prop.RemoveTexture(name)
+        self.screen.release()
         self.distance.release()
         self.self_distance.release()
         self.self_capture.release()

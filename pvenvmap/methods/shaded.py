@@ -91,7 +91,7 @@ class ShadedMethod(Method):
         variant = self.variant_for(self.actor, data, self.options)
         if variant != self._variant:
             code = self._code_for(variant)  # raises before the old code is removed
-            surface_shader.uninstall(self.actor, self._code)
+            surface_shader.uninstall(self.actor, self._code, uniforms=False)
             surface_shader.install(self.actor, code)
             self._variant, self._code = variant, code
 

@@ -233,8 +233,11 @@ def install(actor: vtkActor, code: Sequence[tuple[str, str, str]]) -> None:
         add[stage](tag, True, text, False)
 
 
-def uninstall(actor: vtkActor, code: Sequence[tuple[str, str, str]]) -> None:
-    """Remove what :func:`install` added for ``code``, uniforms included."""
+def uninstall(
+    actor: vtkActor, code: Sequence[tuple[str, str, str]], *, uniforms: bool = True
+) -> None:
+    """Remove what :func:`install` added for ``code``, and the shared uniforms unless
+    ``uniforms`` is False (code about to be replaced keeps the values it is drawn with)."""
     shader_property = actor.GetShaderProperty()
     clear = {
         "vertex": shader_property.ClearVertexShaderReplacement,
@@ -243,12 +246,14 @@ def uninstall(actor: vtkActor, code: Sequence[tuple[str, str, str]]) -> None:
     }
     for stage, tag, _ in code:
         clear[stage](tag, True)
-    for uniforms in (
+    if not uniforms:
+        return
+    for stage_uniforms in (
         shader_property.GetFragmentCustomUniforms(),
         shader_property.GetVertexCustomUniforms(),
     ):
         for name in _UNIFORMS:
-            uniforms.RemoveUniform(name)
+            stage_uniforms.RemoveUniform(name)
 
 
 def set_uniforms(

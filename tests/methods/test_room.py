@@ -188,12 +188,17 @@ def test_a_pure_mirror_leaves_out_its_lighting_without_changing_a_pixel(
     pl.camera_position = ROOM_CAMERAS[1]
     unlit = frame(pl)
     assert not pl.reflections[reflector].method.variant.lit
+    pl.close()
     choose = ShadedMethod.variant_for.__func__
     monkeypatch.setattr(
         ShadedMethod,
         "variant_for",
         classmethod(lambda cls, *args: dataclasses.replace(choose(cls, *args), lit=True)),
     )
+    # a fresh plotter: both are first frames, drawn the same way (a later still frame of
+    # localized reads its colours back from the screen cache)
+    pl, reflector = room(method=method)
+    pl.camera_position = ROOM_CAMERAS[1]
     lit = frame(pl)
     assert pl.reflections[reflector].method.variant.lit
     assert unlit.std() > 20

@@ -1,0 +1,151 @@
+"""The last frame's reflection colours, kept for frames where nothing changed.
+
+A distance-corrected lookup (``method="localized"``) searches along every
+fragment's ray, and on a software rasterizer that search is most of a
+frame's cost; when neither the camera, the map nor the reflector changed it
+would find the same colours again.  :class:`ScreenCache` draws the
+reflector once, alone, with the search, into a window-sized texture of its
+reflection colours (alpha 1 where it covers a pixel centre); the main view
+then draws it with a program that reads its own pixel back
+(:data:`READ_GLSL`), which costs about what a plain surface costs.
+
+The cache is drawn with the main camera at the main renderer's viewport, so
+that a texel is the pixel ``gl_FragCoord`` names in the main pass, and the
+fragments of both passes interpolate the same values at the same pixel
+centres: where the cache holds a colour it is the colour the search would
+give.  A silhouette pixel the main view's multisampling covers but whose
+centre the cache missed takes a covered neighbour's colour.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from . import vtk_classes as vtk
+from .actor_data import change_key
+from .cube_capture import detach_props
+from .framebuffers import RenderTarget, saved_framebuffers
+
+if TYPE_CHECKING:
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer, vtkRenderWindow
+
+TEXTURE_NAME = "pvenvmapScreen"
+
+READ_GLSL = """
+const ivec2 pvenvmapAround[8] = ivec2[8](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1),
+                                         ivec2(-1, -1), ivec2(1, -1), ivec2(-1, 1), ivec2(1, 1));
+vec4 pvenvmapCached(sampler2D screen)
+{
+  // this pixel's colour from the cache; a silhouette pixel whose centre the cache's
+  // single sample missed takes a covered neighbour's
+  ivec2 size = textureSize(screen, 0);
+  ivec2 p = clamp(ivec2(gl_FragCoord.xy), ivec2(0), size - 1);
+  vec4 c = texelFetch(screen, p, 0);
+  for (int k = 0; k < 8 && c.a < 0.5; ++k)
+  {
+    c = texelFetch(screen, clamp(p + pvenvmapAround[k], ivec2(0), size - 1), 0);
+  }
+  return c;
+}
+"""
+"""GLSL: ``pvenvmapCached(sampler2D)``, the cached colour of this fragment's pixel (alpha 0:
+none).  The sampler is a parameter: VTK declares the property's textures after the
+``//VTK::Light::Dec`` tag this is placed at."""
+
+
+def view_key(renderer: vtkRenderer, actor: vtkActor) -> tuple:
+    """What the cached colours depend on besides the map: the window's and the renderer's
+    pixels, the camera (view, projection, clipping) and the reflector's placement, data and
+    shading (not its shader program, which the cache itself swaps, nor its colours, which
+    the main view mixes in live)."""
+    window = renderer.GetRenderWindow()
+    width, height = renderer.GetSize()
+    camera = renderer.GetActiveCamera()
+    composite = camera.GetCompositeProjectionTransformMatrix(width / max(height, 1), -1.0, 1.0)
+    return (
+        tuple(window.GetActualSize()),
+        tuple(renderer.GetViewport()),
+        tuple(window.GetTileViewport()),
+        tuple(window.GetTileScale()),
+        tuple(composite.GetData()),
+        bool(camera.GetParallelProjection()),
+        change_key(actor),
+        actor.GetProperty().GetInterpolation(),
+        actor.GetProperty().GetRepresentation(),
+    )
+
+
+def can_cache(actor: vtkActor) -> bool:
+    """Whether one colour per pixel holds what the main view draws of ``actor``.
+
+    Not for a translucent reflector (the main view blends its hidden layers, which the
+    cache does not hold), a flat-shaded one or one with its edges shown (its pixels on a
+    facet's edge are the multisampled blend of two facets' colours, the cache's one
+    facet's), or wires and points.
+    """
+    prop = actor.GetProperty()
+    return (
+        prop.GetOpacity() >= 1.0
+        and not actor.GetForceTranslucent()
+        and prop.GetInterpolation() != vtk.VTK_FLAT
+        and not prop.GetEdgeVisibility()
+        and prop.GetRepresentation() == vtk.VTK_SURFACE
+    )
+
+
+class ScreenCache:
+    """A window-sized texture of one reflector's reflection colours.
+
+    Parameters
+    ----------
+    render_window : vtkOpenGLRenderWindow
+    """
+
+    def __init__(self, render_window: vtkRenderWindow) -> None:
+        self._window = render_window
+        self.renderer = vtk.vtkRenderer()
+        self.renderer.SetRenderWindow(render_window)
+        self.renderer.SetBackground(0.0, 0.0, 0.0)
+        self.renderer.SetBackgroundAlpha(0.0)  # alpha 0: no reflector at this pixel
+        self.renderer.AutomaticLightCreationOff()
+        self.renderer.SetUseDepthPeeling(False)
+        self.target = RenderTarget(render_window)
+        self.key = None
+        self.draws = 0
+
+    @property
+    def texture(self):
+        """The ``vtkTexture`` the main pass reads (:data:`TEXTURE_NAME`)."""
+        return self.target.texture
+
+    def prepare(self) -> None:
+        """Storage before any program samples it."""
+        if self.target.size == (0, 0):
+            self.target.ensure_size(1, 1)
+            self.target.clear((0.0, 0.0, 0.0))
+
+    def draw(self, actor: vtkActor, renderer: vtkRenderer) -> None:
+        """Draw ``actor`` alone as ``renderer``'s camera sees it into the cache.
+
+        The actor's program must write its bare reflection colour with alpha 1 while
+        this runs (the caller sets it to).
+        """
+        width, height = self._window.GetActualSize()
+        self.target.ensure_size(max(int(width), 1), max(int(height), 1))
+        ren = self.renderer
+        props = ren.GetViewProps()
+        if props.GetNumberOfItems() != 1 or props.GetItemAsObject(0) is not actor:
+            detach_props(ren)
+            ren.AddViewProp(actor)
+        ren.SetViewport(renderer.GetViewport())
+        ren.GetActiveCamera().DeepCopy(renderer.GetActiveCamera())
+        with saved_framebuffers(self._window):
+            self.target.bind_for_drawing()
+            ren.Render()
+        self.draws += 1
+
+    def release(self) -> None:
+        """Drop the actor (without releasing its GPU data) and free the texture."""
+        detach_props(self.renderer)
+        self.target.release()
+        self.key = None
