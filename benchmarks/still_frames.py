@@ -1,10 +1,15 @@
-"""What a frame where nothing changed costs, under the default and each method, over a plain frame.
+"""What a still, an orbiting and an interactive frame cost under the default and each method,
+over a plain frame.
 
 Each variant renders the same scene in its own plotter, its frames interleaved with the
 others' (drift in the machine's speed hits all alike); reported are the medians of the
 per-round ratios.  Scenes: ``pvenvmap demo``'s (coloured objects on a floor, 1024x768) with
 its mirror sphere, and with a million-triangle mirror sphere in its place (the cost of a
-per-fragment search grows with the fragments a mesh's tiny triangles make).
+per-fragment search grows with the fragments a mesh's tiny triangles make).  Frames:
+
+- ``still``: nothing changes;
+- ``orbit``: the camera turns 3 degrees a frame, as a script draws a movie (the still rate);
+- ``drag``: the same while the window's ``DesiredUpdateRate`` is 15, as during a mouse drag.
 
     python benchmarks/still_frames.py [--rounds N]
 """
@@ -55,12 +60,17 @@ def _frame(pl: pv.Plotter) -> float:
     return time.perf_counter() - start
 
 
-def measure(resolution: int, rounds: int) -> dict:
+def measure(resolution: int, rounds: int, frame: str) -> dict:
     plotters = {name: _plotter(o, resolution=resolution) for name, o in VARIANTS.items()}
+    if frame == "drag":
+        for pl in plotters.values():
+            pl.render_window.SetDesiredUpdateRate(15.0)
     times = {name: [] for name in plotters}
     try:
         for _ in range(rounds):
             for name, pl in plotters.items():
+                if frame != "still":
+                    pl.camera.azimuth += 3.0
                 times[name].append(_frame(pl))
     finally:
         for pl in plotters.values():
@@ -70,6 +80,7 @@ def measure(resolution: int, rounds: int) -> dict:
     for name in VARIANTS:
         if name != "plain":
             out[f"{name}_over_plain"] = float(np.median(t[name] / t["plain"]))
+    out["default_over_spheremap"] = float(np.median(t["default"] / t["spheremap"]))
     return out
 
 
@@ -78,9 +89,10 @@ def main() -> None:
     parser.add_argument("--rounds", type=int, default=9)
     args = parser.parse_args()
     for resolution, label in ((96, "demo scene"), (1000, "demo scene, 1M-triangle mirror")):
-        result = measure(resolution, args.rounds)
-        ratios = ", ".join(f"{k} {v:.2f}" for k, v in result.items() if k != "plain_ms")
-        print(f"{label}: plain {result['plain_ms']:.0f} ms; {ratios}")
+        for frame in ("still", "orbit", "drag"):
+            result = measure(resolution, args.rounds, frame)
+            ratios = ", ".join(f"{k} {v:.2f}" for k, v in result.items() if k != "plain_ms")
+            print(f"{label}, {frame}: plain {result['plain_ms']:.0f} ms; {ratios}", flush=True)
 
 
 if __name__ == "__main__":

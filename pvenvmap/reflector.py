@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from . import methods
+from . import interaction, methods
 from .diagnostics import SceneChecks
 from .geometry import sizing
 from .methods import auto
@@ -121,6 +121,7 @@ class DynamicReflection:
         self._points_key = None
         self._points_problem: str | None = None
         self.captured_this_frame = False
+        self._interactive = False
         self._others: list[DynamicReflection] = []
         self.checks.warn_shape()
 
@@ -143,9 +144,17 @@ class DynamicReflection:
     @property
     def reason(self) -> str:
         """Why this method draws the reflection (the option, or ``"auto"``'s reason)."""
-        if self.choice is None:
-            return f"method={self.options.method!r} was asked for"
-        return self.choice.reason
+        reason = (
+            f"method={self.options.method!r} was asked for"
+            if self.choice is None
+            else self.choice.reason
+        )
+        if self._interactive:
+            reason += (
+                "; an interaction is under way: the last map is drawn without recapturing "
+                "for the camera's lights, and without the search, until the still frame"
+            )
+        return reason
 
     def _install(self, method_class: type[Method], data: vtkDataSet) -> Method:
         method = method_class(self.renderer, self.actor, self.options)
@@ -233,9 +242,10 @@ class DynamicReflection:
         """Capture resolution for the next update."""
         if self.options.resolution != "auto":
             return int(self.options.resolution)
-        if self.face_size and self.window.GetTileScale() != (1, 1):
+        if self.face_size and (self.window.GetTileScale() != (1, 1) or self._interactive):
             # A tiled render (screenshot(scale=...)) draws the same world tile by tile:
-            # each tile's size would change the map's and recapture it for nothing.
+            # each tile's size would change the map's and recapture it for nothing.  An
+            # interactive frame (a zoom under way) keeps its map until the still frame.
             return self.face_size
         return sizing.auto_face_size(self.screen_diameter())
 
@@ -261,6 +271,10 @@ class DynamicReflection:
             )
             for light in lights
         )
+        if self._interactive and self._key is not None:
+            # While a drag lasts the camera's own lights move with it: the map they lit
+            # is kept until the still frame (pvenvmap.interaction).
+            light_key = self._key[1]
         view = self.method.view_key(self.renderer, eye_to_world)
         return (
             scene,
@@ -297,6 +311,7 @@ class DynamicReflection:
         """
         self._others = [o for o in others if o is not self]
         self.captured_this_frame = False
+        self._interactive = interaction.interactive(self.window)
         eye_to_world = actor_data.eye_to_world(self.renderer)
         data = actor_data.mapper_input(self.actor)
         empty = data is None or data.GetNumberOfPoints() == 0
@@ -410,7 +425,7 @@ class DynamicReflection:
     def before_main_view(self, *, still: bool) -> None:
         """The last step before the main view draws (``still``: no reflection of the
         renderer captured anything this frame): the method may reuse what it drew last."""
-        self.method.main_view(still=still)
+        self.method.main_view(still=still, interactive=self._interactive)
 
     def _before_view(self, eye_to_world: np.ndarray, eye_position: np.ndarray) -> None:
         for other in self._others:

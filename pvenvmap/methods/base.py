@@ -167,9 +167,10 @@ class Method:
         """Orient the lookup for a camera: ``eye_to_map`` takes its eye space to the map's;
         ``eye_position`` is where it stands (world)."""
 
-    def main_view(self, *, still: bool) -> None:
+    def main_view(self, *, still: bool, interactive: bool) -> None:
         """Called just before the main view draws the frame, after every update and every
-        capture of the renderer's reflections; ``still``: none of them captured anything."""
+        capture of the renderer's reflections; ``still``: none of them captured anything;
+        ``interactive``: an interaction is under way (:func:`pvenvmap.interaction.interactive`)."""
 
     def before_other_view(self) -> None:
         """Called before another reflection's capture draws this reflector."""

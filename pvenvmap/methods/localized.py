@@ -83,6 +83,11 @@ _SEARCH = """
 _WRITE_CACHE = """
   if (pvenvmapPass == 2) { gl_FragData[0] = vec4(pvenvmapEnvColour, 1.0); }
 """
+_CUBE_LOOKUP = """
+  vec3 pvenvmapEnvColour = texture(pvenvmapTexture, pvenvmapCubeMap(pvenvmapR)).rgb;
+"""
+PROGRAMS = ("search", "cached", "quick")
+"""The reflector's programs (:meth:`LocalizedMethod.lookup`)."""
 _READ_CACHE = """
   vec4 pvenvmapCachedColour = pvenvmapCached(pvenvmapScreen);
   vec3 pvenvmapEnvColour = pvenvmapCachedColour.a > 0.5 ? pvenvmapCachedColour.rgb
@@ -137,7 +142,7 @@ class LocalizedMethod(CubeMapMethod):
         self._radius = 1.0
         # The reflection colours of a frame where nothing changed, read back on the next.
         self.screen = ScreenCache(self.window)
-        self._screen_installed = False  # whether the installed program reads the cache
+        self.program = "search"  # which of PROGRAMS draws the reflector now
         self._cache_drawn = False
 
     @classmethod
@@ -147,28 +152,30 @@ class LocalizedMethod(CubeMapMethod):
         *,
         self_layer: bool = True,
         back_layer: bool = True,
-        screen: bool = False,
+        program: str = "search",
     ) -> list[tuple[str, str, str]]:
-        """The search, compiled with the layers that are captured now (the others' code,
-        never taken, would still cost on a software rasterizer); or, with ``screen``, the
-        colours the search found last, read back from the screen cache (no search code at
-        all: an untaken branch to it would cost most of what it costs taken)."""
-        if screen:
+        """The reflector's program: ``"search"``, compiled with the layers that are
+        captured now (the others' code, never taken, would still cost on a software
+        rasterizer); ``"cached"``, the colours the search found last, read back from the
+        screen cache; ``"quick"``, the plain cube-map lookup, for interactive frames.  The
+        last two hold no search code at all: an untaken branch to it would cost most of
+        what it costs taken."""
+        if program in PROGRAMS[1:]:
+            read = _READ_CACHE if program == "cached" else _CUBE_LOOKUP
+            extra = screen_cache.READ_GLSL if program == "cached" else ""
             return [
-                (
-                    "fragment",
-                    "//VTK::Light::Dec",
-                    "//VTK::Light::Dec\n" + cube_lookup_glsl() + screen_cache.READ_GLSL,
-                ),
+                ("fragment", "//VTK::Light::Dec", "//VTK::Light::Dec\n" + cube_lookup_glsl() + extra),
                 (
                     "fragment",
                     "//VTK::Light::Impl",
                     surface_shader.lighting(variant)
                     + surface_shader.VIEW_AND_REFLECT
-                    + _READ_CACHE
+                    + read
                     + surface_shader.shade("pvenvmapEnvColour", variant),
                 ),
             ]
+        if program != PROGRAMS[0]:
+            raise ValueError(f"program must be one of {PROGRAMS}, got {program!r}")
         layers = (
             f"#define PVENVMAP_SELF_LAYER {int(self_layer)}\n"
             f"#define PVENVMAP_BACK_LAYER {int(back_layer)}\n"
@@ -241,39 +248,45 @@ class LocalizedMethod(CubeMapMethod):
     def _code_for(self, variant: ShaderVariant) -> list:
         self_layer, back_layer = self._layers
         lookup = self.lookup(
-            variant, self_layer=self_layer, back_layer=back_layer, screen=self._screen_installed
+            variant, self_layer=self_layer, back_layer=back_layer, program=self.program
         )
         return surface_shader.replacements(variant, lookup)
 
-    def main_view(self, *, still: bool) -> None:
-        """Before the main view draws: on a frame where nothing changed since the last one,
-        draw the search's colours into the screen cache once and read them back from then
-        on; any change goes back to searching in the main view itself."""
+    def main_view(self, *, still: bool, interactive: bool) -> None:
+        """Before the main view draws.  While an interaction is under way, the plain
+        cube-map lookup of the last map; on a frame where nothing changed since the last
+        one, the search's colours drawn into the screen cache once and read back from then
+        on; any other frame searches in the main view itself."""
+        if interactive:
+            self.screen.key = None
+            self._cache_drawn = False
+            self._use("quick")
+            return
         key = (screen_cache.view_key(self.renderer, self.actor), self.views_rendered)
         if not still or key != self.screen.key or not screen_cache.can_cache(self.actor):
             self.screen.key = key
             self._cache_drawn = False
-            self._read_screen(False)
+            self._use("search")
             return
         if not self._cache_drawn:
-            self._read_screen(False)  # the search, for the cache
+            self._use("search")  # for the cache
             uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
             uniforms.SetUniformi("pvenvmapPass", 2)
             self.screen.draw(self.actor, self.renderer)
             uniforms.SetUniformi("pvenvmapPass", 0)
             touch_cameras(self.window)
             self._cache_drawn = True
-        self._read_screen(True)
+        self._use("cached")
 
-    def _read_screen(self, screen: bool) -> None:
-        if screen != self._screen_installed:
-            self._screen_installed = screen
+    def _use(self, program: str) -> None:
+        if program != self.program:
+            self.program = program
             self._reinstall()
 
     def _search_again(self) -> None:
         """The search program back, the cache stale: another view is about to draw the
         reflector (its pixels are not the cache's), or its own layers are."""
-        self._read_screen(False)
+        self._use("search")
         self._cache_drawn = False
         self.screen.key = None
 

@@ -114,3 +114,53 @@ def test_pyvistaqt_plotters_show_a_live_reflection(display, tmp_path, kind):
     assert result["red"] > 300  # the red cube, and its reflection, in the window
     assert result["captures"][1] > result["captures"][0]  # turning the camera recaptured
     assert result["changed"] > 0.01
+
+
+DRAG_SCRIPT = """
+import json
+import pyvista as pv
+import pvenvmap
+
+pl = pv.Plotter(window_size=(320, 240))
+pl.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
+pl.add_mesh(pv.Plane(center=(0, 0, -1.5), i_size=8, j_size=8), color="white")
+mirror = pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
+pl.camera_position = [(5, -5, 3), (0, 0, 0), (0, 0, 1)]
+pl.show(interactive_update=True, auto_close=False)
+reflection = pl.reflections[mirror]
+interactor = pl.iren.interactor
+states = []
+
+def state(label):
+    states.append([label, reflection.captures, reflection.method.program,
+                   pl.render_window.GetDesiredUpdateRate()])
+
+state("shown")
+interactor.SetEventPosition(160, 120)
+interactor.InvokeEvent("LeftButtonPressEvent")
+for step in range(4):
+    interactor.SetEventPosition(160 + 10 * (step + 1), 120)
+    interactor.InvokeEvent("MouseMoveEvent")
+    state("drag")
+interactor.InvokeEvent("LeftButtonReleaseEvent")
+state("released")
+print(json.dumps(states))
+pl.close()
+"""
+
+
+def test_a_drag_with_the_interactors_own_events_keeps_the_map_until_it_ends(display, tmp_path):
+    """The style sets the window's DesiredUpdateRate while the button is down: those frames
+    draw the last map's plain lookup; the release's still frame recaptures and searches."""
+    script = tmp_path / "drag.py"
+    script.write_text(DRAG_SCRIPT)
+    states = json.loads(run([script], display, tmp_path).strip().splitlines()[-1])
+    shown, *drags, released = states
+    assert shown[2] == "search" or shown[2] == "cached"
+    for label, captures, program, rate in drags:
+        assert rate > 1.0, "the style set an interactive rate"
+        assert program == "quick"
+        assert captures == shown[1], "no recapture while the drag lasts"
+    assert released[3] < 1.0
+    assert released[2] == "search"
+    assert released[1] == shown[1] + 1, "the still frame recaptures what the camera's lights lit"

@@ -1,0 +1,64 @@
+"""Interactive frames (a mouse drag under way: VTK's ``DesiredUpdateRate`` convention).
+
+While a drag lasts the map lit by the camera's own lights is kept and ``localized`` draws
+its plain cube-map lookup; the first still frame after is the full picture, the one a
+fresh plotter draws at that camera.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pyvista as pv
+
+import pvenvmap  # noqa: F401
+
+SIZE = (320, 240)
+CAMERA = [(5.0, -5.0, 3.0), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
+
+
+def _scene():
+    pl = pv.Plotter(off_screen=True, window_size=SIZE)  # PyVista's light kit: camera lights
+    pl.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
+    pl.add_mesh(pv.Plane(center=(0, 0, -1.5), i_size=8, j_size=8), color="white")
+    mirror = pl.add_mesh(pv.Sphere(theta_resolution=60, phi_resolution=60), dynamic_reflection=True)
+    pl.camera_position = CAMERA
+    return pl, pl.reflections[mirror]
+
+
+def test_an_interactive_orbit_keeps_the_map_and_the_still_frame_after_is_full_quality():
+    pl, reflection = _scene()
+    pl.screenshot()
+    assert reflection.method.name == "localized"
+    captures = reflection.captures
+    window = pl.render_window
+    window.SetDesiredUpdateRate(15.0)  # what the interactor style sets while dragging
+    for _ in range(5):
+        pl.camera.azimuth += 6.0
+        pl.render()
+        assert reflection.captures == captures, "the camera's lights alone do not recapture"
+        assert reflection.method.program == "quick"
+        assert "interaction is under way" in reflection.reason
+    window.SetDesiredUpdateRate(0.0001)  # the interaction ends: VTK's still frame
+    pl.render()
+    assert reflection.captures == captures + 1
+    assert reflection.method.program == "search"
+    assert "interaction" not in reflection.reason
+    still = pl.screenshot().astype(int)
+    camera = pl.camera_position
+    pl.close()
+    fresh, _ = _scene()
+    fresh.camera_position = camera
+    expected = fresh.screenshot().astype(int)
+    fresh.close()
+    np.testing.assert_array_equal(still, expected)
+
+
+def test_a_script_at_the_still_rate_always_draws_full_quality():
+    """Screenshots, GIFs and movies never run at an interactive rate."""
+    pl, reflection = _scene()
+    pl.screenshot()
+    for _ in range(3):
+        pl.camera.azimuth += 6.0
+        pl.render()
+        assert reflection.method.program == "search"
+    pl.close()
