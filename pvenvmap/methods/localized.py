@@ -164,7 +164,11 @@ class LocalizedMethod(CubeMapMethod):
             read = _READ_CACHE if program == "cached" else _CUBE_LOOKUP
             extra = screen_cache.READ_GLSL if program == "cached" else ""
             return [
-                ("fragment", "//VTK::Light::Dec", "//VTK::Light::Dec\n" + cube_lookup_glsl() + extra),
+                (
+                    "fragment",
+                    "//VTK::Light::Dec",
+                    "//VTK::Light::Dec\n" + cube_lookup_glsl() + extra,
+                ),
                 (
                     "fragment",
                     "//VTK::Light::Impl",

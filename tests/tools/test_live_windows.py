@@ -156,8 +156,8 @@ def test_a_drag_with_the_interactors_own_events_keeps_the_map_until_it_ends(disp
     script.write_text(DRAG_SCRIPT)
     states = json.loads(run([script], display, tmp_path).strip().splitlines()[-1])
     shown, *drags, released = states
-    assert shown[2] == "search" or shown[2] == "cached"
-    for label, captures, program, rate in drags:
+    assert shown[2] in ("search", "cached")
+    for _label, captures, program, rate in drags:
         assert rate > 1.0, "the style set an interactive rate"
         assert program == "quick"
         assert captures == shown[1], "no recapture while the drag lasts"
