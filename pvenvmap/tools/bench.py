@@ -19,6 +19,9 @@ so that drift in the machine's speed hits all of them alike.  Reported:
 - ``heavy_over_light``: six-face capture of a 5M- over a 50k-triangle
   environment at 128 px (with proxies), and ``proxy_psnr_loss_db``.
 - ``import_seconds``, ``first_frame_ratio``: cold start.
+- ``default_still_over_plain``, ``default_drag_over_plain``,
+  ``default_orbit_over_spheremap``: the default on the frames users draw
+  (:mod:`pvenvmap.tools.frame_kinds`).
 """
 
 from __future__ import annotations
@@ -35,6 +38,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..diagnostics import quiet_accuracy_warnings
+from .frame_kinds import default_ratios
 from .measure import new_plotter
 
 if TYPE_CHECKING:
@@ -396,6 +400,9 @@ TARGETS = {
     "proxy_psnr_loss_db": 1.0,
     "import_seconds": 0.2,
     "first_frame_ratio": 1.5,
+    "default_still_over_plain": 1.10,
+    "default_drag_over_plain": 1.3,
+    "default_orbit_over_spheremap": 1.5,
 }
 
 
@@ -433,16 +440,19 @@ def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
         mirrors = method_ratios(window=window, face=64, triangles=20_000, repeats=3)
         proxies = proxy_ratios(face=64, heavy=400_000, light=20_000, repeats=3)
         start = cold_start(repeats=1)
+        defaults = default_ratios(window=(320, 240), rounds=3)
     else:
         frames = frame_ratios(window=window)
         mirrors = method_ratios(window=window)
         proxies = proxy_ratios()
         start = cold_start(repeats=15)
+        defaults = default_ratios()
     results = {
         **frames,
         **{k: v for k, v in mirrors.items() if k != "ms"},
         **{k: v for k, v in proxies.items() if k != "ms"},
         **start,
+        **defaults,
     }
     results["proxy_ms"] = proxies["ms"]
     results["method_ms"] = mirrors["ms"]
@@ -467,6 +477,9 @@ def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
         "proxy_psnr_loss_db",
         "import_seconds",
         "first_frame_ratio",
+        "default_still_over_plain",
+        "default_drag_over_plain",
+        "default_orbit_over_spheremap",
     ):
         target = TARGETS.get(name)
         after_other = results["cold"].get(name)

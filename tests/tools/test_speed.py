@@ -176,6 +176,13 @@ def test_bench_and_chart_quick_runs_write_their_outputs(tmp_path):
         # out negative, as the frame ratios above can; finite is what holds
         assert np.isfinite(mirrors[key])
     assert all(ms > 0 for ms in mirrors["ms"].values())
+    defaults = bench.default_ratios(window=(160, 120), rounds=2)
+    assert set(defaults) == {
+        "default_still_over_plain",
+        "default_drag_over_plain",
+        "default_orbit_over_spheremap",
+    }
+    assert all(np.isfinite(v) and v > 0 for v in defaults.values())
     points = chart.run(
         sizes=(32,), scenes=("far",), methods=("spheremap", "cubemap"), window=96, frames=1
     )
