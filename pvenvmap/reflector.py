@@ -23,6 +23,7 @@ from .methods import auto
 from .methods.base import CaptureJob, Method
 from .options import ReflectionOptions
 from .render import actor_data
+from .render.background_dome import GradientDome, gradient_key
 from .render.cube_capture import scene_props, world_lights
 from .render.proxies import ProxyCache
 
@@ -109,6 +110,7 @@ class DynamicReflection:
         self.method: Method = self._install(method_class, data)
         self.captures = 0
         self.proxies = ProxyCache()
+        self._dome = GradientDome()
         self._key = None
         self._pending_views: list[int] = []
         self._requested = True
@@ -279,7 +281,7 @@ class DynamicReflection:
         return (
             scene,
             light_key,
-            tuple(self.renderer.GetBackground()),
+            gradient_key(self.renderer),
             tuple(np.round(self.centroid(), 12)),
             view,
             face_size,
@@ -445,12 +447,20 @@ class DynamicReflection:
             )
             clip = sizing.clipping_range(centroid, [p.GetBounds() for p in props], scale=scale)
             self._drawn_key, self._drawn = key, (drawn, clip)
-        return self._drawn
+        drawn, clip = self._drawn
+        # The main view's gradient background as a dome, unless a skybox hides it anyway.
+        dome = (
+            None
+            if any(p.IsA("vtkSkybox") for p in props)
+            else self._dome.for_renderer(self.renderer)
+        )
+        return ([*drawn, dome] if dome is not None else drawn), clip
 
     def release(self) -> None:
         """Undo everything: shaders, textures, GL resources."""
         self.method.release()
         self.proxies.clear()
+        self._dome.release(self.window)
 
 
 def _props_state(props: Sequence[vtkProp3D]) -> tuple:

@@ -75,3 +75,31 @@ def test_overlays_and_props_without_bounds_never_break_a_capture_or_show_in_it(s
     pl.close()
     # the text is black and the sky has no black: none of it in the faces
     assert np.count_nonzero(atlas.max(axis=2) < 30) == 0
+
+
+@pytest.mark.parametrize("method", ["auto", "spheremap", "cubemap", "localized"])
+def test_a_gradient_background_is_a_sky_dome_in_the_mirror(method):
+    """PyVista's gradient is drawn in screen space; in the mirror it is a dome in the camera's
+    frame: the top colour straight up, the bottom straight down, their mean on the horizon.
+    Before, a capture's background was the bottom colour alone (black)."""
+    bottom, top = np.array([0.0, 0.0, 0.0]), np.array([135, 206, 235]) / 255.0
+    pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
+    pl.set_background("black", top="skyblue")
+    mirror = pv.Sphere(radius=1.0, theta_resolution=60, phi_resolution=60)
+    pl.add_mesh(mirror, dynamic_reflection={"method": method})
+    pl.camera_position = [(0, -6, 0), (0, 0, 0), (0, 0, 1)]
+    pl.camera.view_angle = 30.0
+    image = pl.screenshot().astype(float) / 255.0
+    pl.close()
+    half = SIZE // 2
+    radius_px = SIZE / 2 / np.tan(np.radians(15.0)) / np.sqrt(35.0)
+    offset = int(0.8 * radius_px)
+    # reflected directions there: (0, -1, 0), and about 0.96 up or down
+    for (row, column), weight in (
+        ((half, half), 0.5),
+        ((half - offset, half), 0.98),
+        ((half + offset, half), 0.02),
+    ):
+        expected = bottom + weight * (top - bottom)
+        got = image[row, column]
+        assert np.abs(got - expected).max() < 0.08, ((row, column), got, expected)

@@ -17,6 +17,7 @@ from vtkmodules.vtkRenderingCore import (
     vtkPolyDataMapper,
     vtkProp3D,
     vtkRenderer,
+    vtkSkybox,
     vtkTexture,
 )
 from vtkmodules.vtkRenderingOpenGL2 import (
@@ -51,6 +52,7 @@ __all__ = [
     "vtkProp3D",
     "vtkQuadricClustering",
     "vtkRenderer",
+    "vtkSkybox",
     "vtkTexture",
     "vtkTextureObject",
 ]

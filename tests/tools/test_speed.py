@@ -150,7 +150,7 @@ def test_readback_baseline_renders_the_same_reflection(room, frame):
 
 
 def test_bench_and_chart_quick_runs_write_their_outputs(tmp_path):
-    frames = bench.frame_ratios(window=(160, 120), face=32, triangles=5_000, repeats=3)
+    frames = bench.frame_ratios(window=(160, 120), face=32, triangles=5_000, repeats=5)
     for ratios in (frames, frames["cold"]):
         for key in (
             "update_over_six_faces",
