@@ -270,7 +270,7 @@ def change_key(prop: vtkProp3D) -> tuple:
 
 def redraw_key(prop: vtkProp3D) -> tuple:
     """What of a prop a capture shows, as a key: which prop, its visibility, placement,
-    property, textures, mapper and data.
+    property, texture, mapper and data.
 
     For an actor, what its redraw time (``GetRedrawMTime``) covers, except the actor's own
     MTime, which VTK's translucent passes touch without changing anything it shows (see
@@ -279,11 +279,12 @@ def redraw_key(prop: vtkProp3D) -> tuple:
     redraw_time = prop.GetRedrawMTime()  # also brings the mapper's input up to date
     if not prop.IsA("vtkActor"):
         return (_address(prop), prop.GetVisibility(), redraw_time)
+    # Not its shader property, as VTK's redraw time does not count it: a reflector swaps
+    # its own programs (localized's screen cache), which would recapture every other map.
     parts = (
         prop.GetProperty(),
         prop.GetBackfaceProperty(),
         prop.GetTexture(),
-        prop.GetShaderProperty(),
         prop.GetMapper(),
         _current_input(prop),
     )

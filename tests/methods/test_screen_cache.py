@@ -123,3 +123,17 @@ def test_another_reflectors_capture_sees_this_one_searched_not_read_back():
     fresh.close()
     pl.close()
     assert np.mean(np.abs(image - expected).max(axis=2) > 2) < 0.01
+
+
+def test_two_still_reflectors_read_back_and_never_recapture_each_other():
+    """A reflector swapping its own programs (search, cached) must not count as a change of
+    the scene the other one captures: it would recapture every frame."""
+    pl, reflection, _ = _scene(second=True)
+    other = next(r for r in pl.reflections if r is not reflection)
+    pl.screenshot()
+    captures = (reflection.captures, other.captures)
+    for _ in range(5):
+        pl.render()
+    assert (reflection.captures, other.captures) == captures
+    assert reflection.method.program == other.method.program == "cached"
+    pl.close()
