@@ -1,0 +1,91 @@
+"""What a large reflector costs: add_mesh, the first frame, and a frame while it deforms.
+
+Issue 19's targets: a deforming million-triangle reflector's frame <= 1.2x a plain actor's;
+``add_mesh`` of it <= 0.5 s; ``add_mesh`` + first frame <= 2x the plain one for any reflector
+up to a million triangles.  Scenes: a million-triangle sphere beside a cube over a floor
+(640x480), its points moved every frame; a 512x512 warped Perlin-noise surface (concave)
+beside a cube (1024x768).  Each variant runs in its own process, so that compiled shaders
+and imports of one do not serve another.
+
+    python benchmarks/large_reflectors.py
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+SCRIPT = r"""
+import json, os, sys, time
+os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+import warnings
+import numpy as np
+import pyvista as pv
+import pvenvmap
+warnings.simplefilter("ignore", pvenvmap.ReflectionAccuracyWarning)
+scene, variant = sys.argv[1], sys.argv[2]
+options = {"plain": False, "default": True}.get(variant, {"method": variant})
+if scene == "deforming":
+    mesh = pv.Sphere(theta_resolution=1000, phi_resolution=502)
+    base = mesh.points.copy()
+    pl = pv.Plotter(off_screen=True, window_size=(640, 480))
+    pl.add_mesh(pv.Cube(center=(3, 0, 0)), color="red")
+    pl.add_mesh(pv.Plane(center=(0, 0, -1.5), i_size=8, j_size=8), color="white")
+else:
+    noise = pv.perlin_noise(0.1, (1, 1, 1), (0, 0, 0))
+    grid = pv.sample_function(noise, bounds=[0, 3.0, 0, 1.0, 0, 1.0], dim=(512, 512, 1))
+    mesh = grid.warp_by_scalar("scalars", factor=10)
+    pl = pv.Plotter(off_screen=True, window_size=(1024, 768))
+    cube = pv.Cube(center=(1.5, 0.5, 1.0), x_length=0.3, y_length=0.3, z_length=0.3)
+    pl.add_mesh(cube, color="red")
+start = time.perf_counter()
+pl.add_mesh(mesh, dynamic_reflection=options)
+added = time.perf_counter()
+if scene == "deforming":
+    pl.camera_position = [(5, -5, 3), (0, 0, 0), (0, 0, 1)]
+pl.show(auto_close=False)
+shown = time.perf_counter()
+frames = []
+for i in range(5 if scene == "deforming" else 0):
+    t = time.perf_counter()
+    mesh.points[:] = base * (1 + 0.05 * np.sin(3 * base[:, 2:3] + 0.5 * i))
+    pl.render()
+    frames.append(time.perf_counter() - t)
+pl.close()
+print(json.dumps({"add_mesh": added - start, "first_frame": shown - added,
+                  "deforming_frame": float(np.median(frames)) if frames else None}))
+"""
+
+
+def run(scene: str, variant: str) -> dict:
+    out = subprocess.run(
+        [sys.executable, "-c", SCRIPT, scene, variant],
+        capture_output=True,
+        text=True,
+        check=True,
+        env={**os.environ, "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow"},
+    )
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def main() -> None:
+    for scene in ("deforming", "noise"):
+        results = {v: run(scene, v) for v in ("plain", "default", "spheremap")}
+        plain = results["plain"]
+        for variant, r in results.items():
+            total = r["add_mesh"] + r["first_frame"]
+            line = (
+                f"{scene:<9} {variant:<9} add_mesh {r['add_mesh']:.2f} s, first frame "
+                f"{r['first_frame']:.2f} s, add+first over plain "
+                f"{total / (plain['add_mesh'] + plain['first_frame']):.2f}"
+            )
+            if r["deforming_frame"] is not None:
+                ratio = r["deforming_frame"] / plain["deforming_frame"]
+                line += f", deforming frame {r['deforming_frame']:.3f} s ({ratio:.2f}x plain)"
+            print(line, flush=True)
+
+
+if __name__ == "__main__":
+    main()
