@@ -108,8 +108,7 @@ class Reflections:
         if not renderer.HasViewProp(actor):
             raise ValueError("the actor must be added to the renderer before it can reflect")
         self._prune()
-        self.remove(actor)
-        self._dormant.pop(id(actor), None)
+        self.remove(actor)  # and its dormant entry
         reflection = DynamicReflection(renderer, actor, parsed)
         self._items[id(actor)] = reflection
         key = id(renderer)
@@ -178,28 +177,9 @@ class Reflections:
         mine = [r for r in self._items.values() if r.renderer is renderer]
         for reflection in mine:
             reflection.prepare()
+        failed: dict[int, str] = {}
         for reflection in mine:
-            key = id(reflection.actor)
-            try:
-                reflection.on_render(mine)
-            except Exception as error:
-                # An exception escaping a VTK observer aborts the interpreter.
-                # Say so once per cause, draw the last map, and try again on
-                # later frames: the cause (an emptied mesh, a removed light)
-                # may go away.
-                message = f"{type(error).__name__}: {error}"
-                if self._faults.get(key) != message:
-                    warnings.warn(
-                        f"the dynamic reflection on {_actor_name(reflection.actor)} could not be "
-                        f"updated ({message}); it shows its last map and retries every frame",
-                        RuntimeWarning,
-                        stacklevel=diagnostics.user_stacklevel(),
-                    )
-                # The message only: the exception's traceback would keep the
-                # plotter's frames alive.
-                self._faults[key] = message
-            else:
-                self._faults.pop(key, None)
+            _guarded(failed, reflection, lambda r=reflection: r.on_render(mine))
         if len(mine) > 1:
             # A capture turned the others' lookups to its face cameras; turn
             # them back to the main camera for the frame itself.
@@ -209,19 +189,23 @@ class Reflections:
         # A capture this frame drew the reflectors with face cameras: none is still.
         still = not any(r.captured_this_frame for r in mine)
         for reflection in mine:
+            if id(reflection.actor) not in failed:
+                _guarded(failed, reflection, lambda r=reflection: r.before_main_view(still=still))
+        for reflection in mine:
             key = id(reflection.actor)
-            if key in self._faults:
+            if key not in failed:
+                self._faults.pop(key, None)
                 continue
-            try:
-                reflection.before_main_view(still=still)
-            except Exception as error:
-                self._faults[key] = f"{type(error).__name__}: {error}"
+            # Said once per cause; the last map stays on screen and later frames retry:
+            # the cause (an emptied mesh, a removed light) may go away.
+            if self._faults.get(key) != failed[key]:
                 warnings.warn(
                     f"the dynamic reflection on {_actor_name(reflection.actor)} could not be "
-                    f"drawn from its last frame ({self._faults[key]})",
+                    f"updated ({failed[key]}); it shows its last map and retries every frame",
                     RuntimeWarning,
                     stacklevel=diagnostics.user_stacklevel(),
                 )
+            self._faults[key] = failed[key]
 
     @property
     def faults(self) -> dict:
@@ -277,6 +261,18 @@ def _patched_doc(doc: str | None) -> str | None:
     if marker in doc:
         return doc.replace(marker, _PARAMETER_DOC + marker, 1)
     return doc + "\n" + _PARAMETER_DOC
+
+
+def _guarded(failed: dict, reflection: DynamicReflection, step) -> None:
+    """Run one step of a reflection's frame; record its error in ``failed`` by actor.
+
+    An exception escaping a VTK observer aborts the interpreter.  Only the message is kept:
+    the exception's traceback would keep the plotter's frames alive.
+    """
+    try:
+        step()
+    except Exception as error:
+        failed[id(reflection.actor)] = f"{type(error).__name__}: {error}"
 
 
 def _actor_name(actor: vtkActor) -> str:

@@ -132,7 +132,7 @@ class DynamicReflection:
         """The method's name: the option's, or under ``"auto"`` the one chosen now."""
         if self.options.method != auto.AUTO:
             return self.options.method
-        key = (actor_data.change_key(self.actor), data.GetMTime(), _props_state(props))
+        key = (actor_data.change_key(self.actor), _props_state(props))  # data included
         if key != self._choice_key or self.choice is None:
             self._choice_key = key
             self.choice = auto.choose(

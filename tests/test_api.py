@@ -198,6 +198,30 @@ def test_an_error_while_rendering_is_reported_once_and_the_reflection_recovers(m
     pl.close()
 
 
+def test_an_error_drawing_from_the_last_frame_is_reported_once_too(monkeypatch):
+    """The step just before the main view (localized's screen cache) shares the report:
+    it warned on every frame, since the update before it succeeded and cleared the fault."""
+    pl = pv.Plotter(off_screen=True, window_size=(100, 100))
+    pl.add_mesh(pv.Cube(center=(3, 0, 0)), color="red")
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection=True, name="mirror")
+    pl.screenshot()
+    working = pvenvmap.DynamicReflection.before_main_view
+
+    def broken(self, *, still):
+        raise RuntimeError("cache failed")
+
+    monkeypatch.setattr(pvenvmap.DynamicReflection, "before_main_view", broken)
+    with pytest.warns(RuntimeWarning, match="'mirror' could not be updated.*cache failed") as rec:
+        for _ in range(3):
+            pl.render()
+    assert len(rec) == 1
+    assert "cache failed" in pl.reflections.faults["actor 'mirror'"]
+    monkeypatch.setattr(pvenvmap.DynamicReflection, "before_main_view", working)
+    pl.render()
+    assert not pl.reflections.faults and actor in pl.reflections
+    pl.close()
+
+
 def test_reflectors_in_two_subplots_each_capture_their_own_renderer(room, make_plotter):
     from pvenvmap.tools import scenes
 

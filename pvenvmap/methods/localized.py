@@ -143,7 +143,7 @@ class LocalizedMethod(CubeMapMethod):
         # The reflection colours of a frame where nothing changed, read back on the next.
         self.screen = ScreenCache(self.window)
         self.program = "search"  # which of PROGRAMS draws the reflector now
-        self._cache_drawn = False
+        self._last_view = None  # the last frame's screen_cache.view_key and views rendered
 
     @classmethod
     def lookup(
@@ -261,25 +261,26 @@ class LocalizedMethod(CubeMapMethod):
         cube-map lookup of the last map; on a frame where nothing changed since the last
         one, the search's colours drawn into the screen cache once and read back from then
         on; any other frame searches in the main view itself."""
+        key = (
+            None
+            if interactive
+            else (screen_cache.view_key(self.renderer, self.actor), self.views_rendered)
+        )
+        previous, self._last_view = self._last_view, key
         if interactive:
-            self.screen.key = None
-            self._cache_drawn = False
             self._use("quick")
             return
-        key = (screen_cache.view_key(self.renderer, self.actor), self.views_rendered)
-        if not still or key != self.screen.key or not screen_cache.can_cache(self.actor):
-            self.screen.key = key
-            self._cache_drawn = False
+        if not still or key != previous or not screen_cache.can_cache(self.actor):
             self._use("search")
             return
-        if not self._cache_drawn:
-            self._use("search")  # for the cache
+        if self.screen.key != key:  # the cache holds another frame's colours
+            self._use("search")
             uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
             uniforms.SetUniformi("pvenvmapPass", 2)
             self.screen.draw(self.actor, self.renderer)
             uniforms.SetUniformi("pvenvmapPass", 0)
             touch_cameras(self.window)
-            self._cache_drawn = True
+            self.screen.key = key
         self._use("cached")
 
     def _use(self, program: str) -> None:
@@ -287,28 +288,18 @@ class LocalizedMethod(CubeMapMethod):
             self.program = program
             self._reinstall()
 
-    def _search_again(self) -> None:
-        """The search program back, the cache stale: another view is about to draw the
-        reflector (its pixels are not the cache's), or its own layers are."""
-        self._use("search")
-        self._cache_drawn = False
-        self.screen.key = None
-
     def before_other_view(self) -> None:
-        self._search_again()
+        # another reflection's capture draws this one with its own camera: not the cache's
+        self._use("search")
 
     def render_views(self, job: CaptureJob, views: list[int]) -> None:
-        self._search_again()  # the self layer draws the reflector's normals through it
+        self._use("search")  # the self layer draws the reflector's normals through it
         super().render_views(job, views)
 
     def _reinstall(self) -> None:
-        """The shader again, for the layers captured now."""
-        if self._code is None:
-            return
-        code = self._code_for(self._variant)
-        surface_shader.uninstall(self.actor, self._code, uniforms=False)
-        surface_shader.install(self.actor, code)
-        self._code = code
+        """The shader again, for the layers captured now and the program in use."""
+        if self._code is not None:
+            self._replace_code(self._code_for(self._variant))
 
     def _capture_background(self, job: CaptureJob) -> None:
         """What the objects near the reflector hide: the background and shell layers.

@@ -91,9 +91,14 @@ class ShadedMethod(Method):
         variant = self.variant_for(self.actor, data, self.options)
         if variant != self._variant:
             code = self._code_for(variant)  # raises before the old code is removed
-            surface_shader.uninstall(self.actor, self._code, uniforms=False)
-            surface_shader.install(self.actor, code)
-            self._variant, self._code = variant, code
+            self._variant = variant
+            self._replace_code(code)
+
+    def _replace_code(self, code: list) -> None:
+        """Install ``code`` in place of the installed code, keeping the uniforms' values."""
+        surface_shader.uninstall(self.actor, self._code, uniforms=False)
+        surface_shader.install(self.actor, code)
+        self._code = code
 
     def face_view(
         self, eye_to_map: np.ndarray, *, parallel: bool, eye_position: np.ndarray

@@ -200,7 +200,6 @@ def encloses(surface: pv.PolyData, point: ArrayLike) -> bool:
 
 def world_points(actor: vtkActor) -> np.ndarray:
     """``(n, 3)`` world coordinates of the points ``actor`` draws (its transform applied)."""
-
     data = mapper_input(actor)
     if data is None or not hasattr(data, "GetPoints") or data.GetPoints() is None:
         return np.zeros((0, 3))

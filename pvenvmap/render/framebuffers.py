@@ -95,10 +95,10 @@ def gl_errors(render_window: vtkRenderWindow) -> list[int]:
 class RenderTarget:
     """A framebuffer with one RGBA8 colour texture and a depth buffer.
 
-    The depth buffer is 32-bit float, as VTK's own render framebuffers are: VTK's
-    translucent pass blits depth into a 32-bit float texture, and a blit between depth
-    formats that differ is a GL error (GL_INVALID_OPERATION) that leaves it without
-    the opaque geometry's depth.
+    The depth buffer has 32 bits, as the window's own framebuffer has: VTK's translucent
+    pass copies the opaque depth with a blit into a texture it sizes from the bound
+    framebuffer's depth bits, and a blit between depth formats that differ is a GL error
+    (GL_INVALID_OPERATION) that leaves it without the opaque geometry's depth.
 
     Parameters
     ----------

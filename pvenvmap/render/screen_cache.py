@@ -110,7 +110,7 @@ class ScreenCache:
         self.renderer.AutomaticLightCreationOff()
         self.renderer.SetUseDepthPeeling(False)
         self.target = RenderTarget(render_window)
-        self.key = None
+        self.key = None  # what the colours it holds were drawn for (the caller's key)
         self.draws = 0
 
     @property

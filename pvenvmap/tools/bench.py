@@ -39,7 +39,7 @@ import numpy as np
 
 from ..diagnostics import quiet_accuracy_warnings
 from .frame_kinds import default_ratios
-from .measure import new_plotter
+from .measure import frame_seconds, new_plotter
 
 if TYPE_CHECKING:
     import pyvista as pv
@@ -70,13 +70,6 @@ def _reflector(pl, options, *, center=(0.0, 0.0, 0.0)):
     if options is None:
         return pl.add_mesh(mesh, smooth_shading=True)
     return pl.add_mesh(mesh, dynamic_reflection=options)
-
-
-def _frame(pl: pv.Plotter) -> float:
-    start = time.perf_counter()
-    pl.render()
-    pl.render_window.WaitForCompletion()
-    return time.perf_counter() - start
 
 
 def _six_bare_faces(pl: pv.Plotter) -> float:
@@ -143,8 +136,8 @@ def frame_ratios(
         for _ in tqdm(range(repeats), desc="frame ratios", unit="round", file=sys.stderr):
             cold["six_faces"].append(_six_bare_faces(plotters["live"]))
             for name, pl in plotters.items():
-                cold[name].append(_frame(pl))
-                warm[name].append(_frame(pl))
+                cold[name].append(frame_seconds(pl))
+                warm[name].append(frame_seconds(pl))
                 if name == "live":
                     warm["six_faces"].append(_six_bare_faces(pl))
     finally:
@@ -236,8 +229,8 @@ def method_ratios(
     try:
         for _ in tqdm(range(repeats), desc="method ratios", unit="round", file=sys.stderr):
             for name, pl in plotters.items():
-                _frame(pl)
-                times[name].append(_frame(pl))
+                frame_seconds(pl)
+                times[name].append(frame_seconds(pl))
             times["mirror_render"].append(_bare_mirror_render(plotters["planar"]))
     finally:
         for pl in plotters.values():

@@ -151,15 +151,13 @@ def writable_file(path: str) -> str:
     return path
 
 
-IMAGE_SUFFIXES = (".png", ".jpeg", ".jpg", ".bmp", ".tif", ".tiff")
-"""What ``Plotter.screenshot`` writes."""
-
-
 def image_file(path: str) -> str:
-    """A writable file whose suffix names an image format ``screenshot`` writes."""
-    if Path(path).suffix.lower() not in IMAGE_SUFFIXES:
+    """A writable file whose suffix names an image format ``Plotter.screenshot`` writes."""
+    from pyvista.plotting.plotter import SUPPORTED_FORMATS
+
+    if Path(path).suffix.lower() not in SUPPORTED_FORMATS:
         raise argparse.ArgumentTypeError(
-            f"{path!r}: not an image file name; use one of {', '.join(IMAGE_SUFFIXES)}"
+            f"{path!r}: not an image file name; use one of {', '.join(SUPPORTED_FORMATS)}"
         )
     return writable_file(path)
 

@@ -16,9 +16,9 @@ the per-round ratios.  Frames:
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
+
+from .measure import frame_seconds
 
 VARIANTS = {
     "plain": False,
@@ -50,13 +50,6 @@ def _plotter(options, *, window, resolution: int):
     return pl
 
 
-def _frame(pl) -> float:
-    start = time.perf_counter()
-    pl.render()
-    pl.render_window.WaitForCompletion()
-    return time.perf_counter() - start
-
-
 def measure(
     frame: str,
     *,
@@ -86,7 +79,7 @@ def measure(
             for name, pl in plotters.items():
                 if frame != "still":
                     pl.camera.azimuth += 3.0
-                times[name].append(_frame(pl))
+                times[name].append(frame_seconds(pl))
     finally:
         for pl in plotters.values():
             pl.close()

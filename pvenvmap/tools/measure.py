@@ -70,16 +70,17 @@ def new_plotter(window: int):
     return pv.Plotter(off_screen=True, window_size=(window, window))
 
 
+def frame_seconds(plotter: pv.Plotter) -> float:
+    """Seconds to render one frame and wait for the GL to finish it."""
+    start = time.perf_counter()
+    plotter.render()
+    plotter.render_window.WaitForCompletion()
+    return time.perf_counter() - start
+
+
 def timed_frames(plotter: pv.Plotter, frames: int) -> float:
     """Median milliseconds of ``frames`` rendered and finished frames."""
-    window = plotter.render_window
-    samples = []
-    for _ in range(frames):
-        start = time.perf_counter()
-        plotter.render()
-        window.WaitForCompletion()
-        samples.append(time.perf_counter() - start)
-    return 1000.0 * float(np.median(samples))
+    return 1000.0 * float(np.median([frame_seconds(plotter) for _ in range(frames)]))
 
 
 def reflector_pixels(truth: reference.Truth) -> np.ndarray:
