@@ -178,8 +178,14 @@ class Reflections:
         for reflection in mine:
             reflection.prepare()
         failed: dict[int, str] = {}
+        prop_keys: dict = {}  # the frame's key of each prop, made once for all reflections
         for reflection in mine:
-            _guarded(failed, reflection, lambda r=reflection: r.on_render(mine))
+            _guarded(
+                failed, reflection, lambda r=reflection: r.on_render(mine, prop_keys=prop_keys)
+            )
+            # It may have changed itself (a method switch): those after it read it anew,
+            # as those before it read it as it was, which is what each read without sharing.
+            prop_keys.pop(reflection.actor.__this__, None)
         if len(mine) > 1:
             # A capture turned the others' lookups to its face cameras; turn
             # them back to the main camera for the frame itself.

@@ -105,7 +105,9 @@ class DynamicReflection:
         # it is added (its warning then points at the add_mesh line) and
         # again whenever its shape changes; "auto" needs its answer first.
         self.checks.check_shape_if_changed(data, warn=False)
-        method_class = methods.get(self._choose(data, scene_props(renderer, exclude=(actor,))))
+        props = scene_props(renderer, exclude=(actor,))
+        self._props_state = _props_state(props)  # the frame's, shared by every key that needs it
+        method_class = methods.get(self._choose(data, props))
         method_class.check(actor, data, options)
         self.method: Method = self._install(method_class, data)
         self.captures = 0
@@ -117,7 +119,6 @@ class DynamicReflection:
         self._map_frame = np.eye(3)
         self._pending_frame = np.eye(3)
         self._drawn_key = None
-        self._props_state: tuple = ()
         self._drawn: tuple = ([], (1e-3, 1.0))
         self._checked_key = None
         self._points_key = None
@@ -132,7 +133,7 @@ class DynamicReflection:
         """The method's name: the option's, or under ``"auto"`` the one chosen now."""
         if self.options.method != auto.AUTO:
             return self.options.method
-        key = (actor_data.change_key(self.actor), _props_state(props))  # data included
+        key = (actor_data.change_key(self.actor), self._props_state)  # data included
         if key != self._choice_key or self.choice is None:
             self._choice_key = key
             self.choice = auto.choose(
@@ -251,14 +252,8 @@ class DynamicReflection:
             return self.face_size
         return sizing.auto_face_size(self.screen_diameter())
 
-    def _scene_key(
-        self,
-        props: Sequence[vtkProp3D],
-        lights: Sequence[vtkLight],
-        eye_to_world: np.ndarray,
-        face_size,
-    ):
-        scene = _props_state(props)
+    def _scene_key(self, lights: Sequence[vtkLight], eye_to_world: np.ndarray, face_size):
+        scene = self._props_state
         # World-space light parameters, not MTimes: VTK touches camera lights
         # every frame.  A headlight moves with the camera, so it does change
         # what the environment looks like.
@@ -302,7 +297,7 @@ class DynamicReflection:
             return self._requested
         return self._requested or key != self._key
 
-    def on_render(self, others=()) -> None:
+    def on_render(self, others=(), prop_keys: dict | None = None) -> None:
         """Bring the map up to date for the frame about to be drawn.
 
         Parameters
@@ -310,6 +305,10 @@ class DynamicReflection:
         others : iterable of DynamicReflection
             The other reflections in the same renderer; they show in this
             one's capture, and their lookups are turned to each capture camera.
+        prop_keys : dict, optional
+            The frame's ``actor_data.redraw_key`` of each prop, by address, shared by the
+            renderer's reflections (each would otherwise compute every prop's again).
+            Filled here as needed.
         """
         self._others = [o for o in others if o is not self]
         self.captured_this_frame = False
@@ -324,12 +323,12 @@ class DynamicReflection:
             return
         self._check_points(data)
         props = scene_props(self.renderer, exclude=(self.actor,))
+        self._props_state = _props_state(props, prop_keys)
         self._switch_method_if_chosen(data, props)
         self.method.update_shading(data)
         face_size = self.next_face_size()
         lights = world_lights(self.renderer)  # once a frame: the key and the capture share it
-        key = self._scene_key(props, lights, eye_to_world, face_size)
-        self._props_state = key[0]
+        key = self._scene_key(lights, eye_to_world, face_size)
         if not self._pending_views and self._wants_capture(key):
             if key != self._checked_key:  # "always" recaptures; the checks need not repeat
                 self._checked_key = key
@@ -463,9 +462,21 @@ class DynamicReflection:
         self._dome.release(self.window)
 
 
-def _props_state(props: Sequence[vtkProp3D]) -> tuple:
-    """What of each prop a capture shows, as a key (``actor_data.redraw_key``)."""
-    return tuple(actor_data.redraw_key(p) for p in props)
+def _props_state(props: Sequence[vtkProp3D], shared: dict | None = None) -> tuple:
+    """What of each prop a capture shows, as a key (``actor_data.redraw_key``).
+
+    ``shared``: keys already made this frame, by prop address, to reuse and add to.
+    """
+    if shared is None:
+        return tuple(actor_data.redraw_key(p) for p in props)
+    out = []
+    for prop in props:
+        address = prop.__this__
+        key = shared.get(address)
+        if key is None:
+            key = shared[address] = actor_data.redraw_key(prop)
+        out.append(key)
+    return tuple(out)
 
 
 def check_reflector(actor: Any):
