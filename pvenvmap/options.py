@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import os
 from typing import Any
 
 from . import methods
@@ -68,6 +69,16 @@ class ReflectionOptions:
         (:func:`pvenvmap.geometry.sizing.auto_subdivisions`: 17 for 64-px faces,
         33 for 256, 46 for 512; 23 for 256-px faces shown through a 256-px
         map).
+    environment : str, path or pyvista.Texture, default: "auto"
+        What the mirror shows behind the objects (:mod:`pvenvmap.render.backdrop`).
+        ``"scene"``: what the main view has there (a skybox actor, the environment
+        texture of ``set_environment_texture``, a background image, a gradient, or
+        the solid background colour).  ``"studio"``: a built-in studio, a grey room
+        with soft area lights, fixed in the world.  A ``pyvista.Texture`` (a cube map,
+        or an equirectangular image) or an image file name: that environment.
+        ``"auto"`` is ``"scene"``, but the studio where the mirror would otherwise
+        reflect nothing but a solid background (no other object in the scene): a
+        mirror of a uniform colour would not be seen at all.  ``reason`` says which.
 
     Examples
     --------
@@ -99,6 +110,7 @@ class ReflectionOptions:
     seam_fix: bool = True
     decimate: bool = True
     subdivisions: int | str = "auto"
+    environment: Any = "auto"
 
     def __post_init__(self) -> None:
         _check_choice("method", self.method, ("auto", *methods.names()))
@@ -120,12 +132,36 @@ class ReflectionOptions:
                 "dynamic_reflection option 'reflectivity' must be in [0, 1], "
                 f"got {self.reflectivity!r}"
             )
+        _check_environment(self.environment)
         for name in ("seam_fix", "decimate"):
             if not isinstance(getattr(self, name), bool):
                 raise TypeError(
                     f"dynamic_reflection option {name!r} must be a bool, "
                     f"got {type(getattr(self, name)).__name__}"
                 )
+
+
+ENVIRONMENTS = ("auto", "scene", "studio")
+
+
+def _check_environment(value: Any) -> None:
+    if isinstance(value, str) and value in ENVIRONMENTS:
+        return
+    if isinstance(value, (str, os.PathLike)):
+        if not os.path.isfile(os.fspath(value)):
+            raise FileNotFoundError(
+                f"dynamic_reflection option 'environment' must be one of {ENVIRONMENTS}, a "
+                f"texture or an image file; no file {os.fspath(value)!r}"
+            )
+        return
+    if hasattr(value, "IsA") and value.IsA("vtkTexture"):
+        if value.GetCubeMap() or value.GetInput() is not None:
+            return
+        raise ValueError("dynamic_reflection option 'environment' is a texture with no image")
+    raise TypeError(
+        f"dynamic_reflection option 'environment' must be one of {ENVIRONMENTS}, a "
+        f"pyvista.Texture or an image file name, got {type(value).__name__}"
+    )
 
 
 def _check_choice(name: str, value: Any, allowed) -> None:

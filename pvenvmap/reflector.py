@@ -23,7 +23,7 @@ from .methods import auto
 from .methods.base import CaptureJob, Method
 from .options import ReflectionOptions
 from .render import actor_data
-from .render.background_dome import GradientDome, gradient_key
+from .render.backdrop import Backdrop, load_environment
 from .render.cube_capture import scene_props, world_lights
 from .render.proxies import ProxyCache
 
@@ -112,7 +112,8 @@ class DynamicReflection:
         self.method: Method = self._install(method_class, data)
         self.captures = 0
         self.proxies = ProxyCache()
-        self._dome = GradientDome()
+        self.backdrop = Backdrop(load_environment(options.environment))
+        self._backdrop_key: tuple = ()
         self._key = None
         self._pending_views: list[int] = []
         self._requested = True
@@ -152,6 +153,8 @@ class DynamicReflection:
             if self.choice is None
             else self.choice.reason
         )
+        if self.backdrop.source is not None:
+            reason += f"; behind the objects: {self.backdrop.source.name}"
         if self._interactive:
             reason += (
                 "; an interaction is under way: the last map is drawn without recapturing "
@@ -276,7 +279,7 @@ class DynamicReflection:
         return (
             scene,
             light_key,
-            gradient_key(self.renderer),
+            self._backdrop_key,
             tuple(np.round(self.centroid(), 12)),
             view,
             face_size,
@@ -328,6 +331,7 @@ class DynamicReflection:
         self.method.update_shading(data)
         face_size = self.next_face_size()
         lights = world_lights(self.renderer)  # once a frame: the key and the capture share it
+        self._backdrop_key = self.backdrop.update(self.renderer, props)
         key = self._scene_key(lights, eye_to_world, face_size)
         if not self._pending_views and self._wants_capture(key):
             if key != self._checked_key:  # "always" recaptures; the checks need not repeat
@@ -394,6 +398,7 @@ class DynamicReflection:
             screen_diameter=self.screen_diameter(),
             concave=self.checks.concave,
             before_view=self._before_view if self._others else None,
+            environment_rotation=self.renderer.GetEnvironmentRotationMatrix(),
         )
 
     def prepare(self) -> None:
@@ -447,19 +452,15 @@ class DynamicReflection:
             clip = sizing.clipping_range(centroid, [p.GetBounds() for p in props], scale=scale)
             self._drawn_key, self._drawn = key, (drawn, clip)
         drawn, clip = self._drawn
-        # The main view's gradient background as a dome, unless a skybox hides it anyway.
-        dome = (
-            None
-            if any(p.IsA("vtkSkybox") for p in props)
-            else self._dome.for_renderer(self.renderer)
-        )
-        return ([*drawn, dome] if dome is not None else drawn), clip
+        # What lies behind the objects (render/backdrop.py), at infinity.
+        backdrop = self.backdrop.actor_for_capture(self.renderer)
+        return ([*drawn, backdrop] if backdrop is not None else drawn), clip
 
     def release(self) -> None:
         """Undo everything: shaders, textures, GL resources."""
         self.method.release()
         self.proxies.clear()
-        self._dome.release(self.window)
+        self.backdrop.release(self.window)
 
 
 def _props_state(props: Sequence[vtkProp3D], shared: dict | None = None) -> tuple:

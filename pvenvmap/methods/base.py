@@ -57,6 +57,9 @@ class CaptureJob:
         Called with each capture camera's eye-to-world rotation and world
         position before it renders (other reflectors in view turn their
         lookups to it).
+    environment_rotation : vtkMatrix3x3 or None
+        The main renderer's environment rotation, shared by the capture renderers: a
+        skybox in a capture turns as in the main view.
     """
 
     props: Sequence[Any]
@@ -69,6 +72,7 @@ class CaptureJob:
     screen_diameter: float
     concave: bool = False
     before_view: Callable[[np.ndarray, np.ndarray], None] | None = None
+    environment_rotation: Any = None
 
 
 class Method:

@@ -56,6 +56,7 @@ class CubeFacesMethod(Method):
             clip=job.clip,
             faces=views,
             before_face=job.before_view,
+            environment_rotation=job.environment_rotation,
         )
 
     def images(self) -> dict[str, np.ndarray]:

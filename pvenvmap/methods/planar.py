@@ -94,6 +94,14 @@ class PlanarMethod(ShadedMethod):
         self.view_renderer.SetBackgroundAlpha(1.0)
         self.view_renderer.AutomaticLightCreationOff()
         self.view_renderer.SetUseDepthPeeling(False)
+        # Skyboxes (the backdrop, a user's skybox) draw nothing under the oblique near
+        # plane; they lie at infinity, behind everything, so a renderer of their own
+        # draws them first under the plain projection and the view draws over them.
+        self.sky_renderer = vtk.vtkRenderer()
+        self.sky_renderer.SetRenderWindow(self.window)
+        self.sky_renderer.SetBackgroundAlpha(1.0)
+        self.sky_renderer.AutomaticLightCreationOff()
+        self._skies: list = []
         self._props: list = []
         self._world_to_texture = np.eye(4)
         self._front = True
@@ -229,21 +237,36 @@ class PlanarMethod(ShadedMethod):
     def _render(
         self, job: CaptureJob, lookup: ArrayLike, projection: ArrayLike, reflect: ArrayLike, size
     ) -> None:
-        ren = self.view_renderer
-        if [id(p) for p in job.props] != [id(p) for p in self._props]:
+        ren, sky = self.view_renderer, self.sky_renderer
+        skies = [p for p in job.props if p.IsA("vtkSkybox")]
+        props = [p for p in job.props if not p.IsA("vtkSkybox")]
+        if [id(p) for p in props] != [id(p) for p in self._props]:
             detach_props(ren)
-            for prop in job.props:
+            for prop in props:
                 ren.AddViewProp(prop)
-            self._props = list(job.props)
+            self._props = props
+        if [id(p) for p in skies] != [id(p) for p in self._skies]:
+            detach_props(sky)
+            for prop in skies:
+                sky.AddViewProp(prop)
+            self._skies = skies
+        ren.SetPreserveColorBuffer(bool(skies))
+        for renderer in (ren, sky):
+            if job.environment_rotation is not None:
+                renderer.SetEnvironmentRotationMatrix(job.environment_rotation)
         ren.RemoveAllLights()
         for light in job.lights:
             ren.AddLight(light)
         ren.SetBackground(*job.background)
+        sky.SetBackground(*job.background)
+        main_camera = self.renderer.GetActiveCamera()
         camera = ren.GetActiveCamera()
-        camera.DeepCopy(self.renderer.GetActiveCamera())
+        camera.DeepCopy(main_camera)
         camera.SetModelTransformMatrix(_vtk_matrix(reflect))
         camera.SetExplicitProjectionTransformMatrix(_vtk_matrix(projection))
         camera.UseExplicitProjectionTransformMatrixOn()
+        if skies:
+            _place_sky_camera(sky.GetActiveCamera(), main_camera, reflect, lookup)
         self.target.ensure_size(*size)
         if job.before_view is not None:
             eye_to_world = np.linalg.inv(matrix_to_numpy(camera.GetViewTransformMatrix()))[:3, :3]
@@ -254,9 +277,10 @@ class PlanarMethod(ShadedMethod):
             virtual_window(self.window, *size) as virtual,
             mirrored_winding(),
         ):
-            ren.SetViewport(0.0, 0.0, size[0] / virtual[0], size[1] / virtual[1])
             self.target.bind_for_drawing()
-            ren.Render()
+            for renderer in (sky, ren) if skies else (ren,):
+                renderer.SetViewport(0.0, 0.0, size[0] / virtual[0], size[1] / virtual[1])
+                renderer.Render()
         self.views_done += 1
 
     def finish(self, job: CaptureJob) -> None:
@@ -300,10 +324,31 @@ class PlanarMethod(ShadedMethod):
 
     def release(self) -> None:
         detach_props(self.view_renderer)
+        detach_props(self.sky_renderer)
         self.view_renderer.RemoveAllLights()
-        self._props = []
+        self._props, self._skies = [], []
         self.target.release()
         super().release()
+
+
+def _place_sky_camera(camera, main_camera, reflect: np.ndarray, projection) -> None:
+    """Aim ``camera`` as the mirrored view looks, for a skybox.
+
+    A skybox finds its directions from the camera's position and the inverse of its
+    matrices, so the world-mirroring model transform of the view would leave its position
+    unmirrored.  The camera placed at the mirrored eye looks the same way, but
+    right-handed: its image is the mirrored one flipped in x, so its projection flips x
+    back (``P F`` with ``F = diag(-1, 1, 1, 1)``).
+    """
+    camera.DeepCopy(main_camera)
+    position = reflect @ np.r_[main_camera.GetPosition(), 1.0]
+    focal = reflect @ np.r_[main_camera.GetFocalPoint(), 1.0]
+    camera.SetPosition(*position[:3])
+    camera.SetFocalPoint(*focal[:3])
+    camera.SetViewUp(*(reflect[:3, :3] @ np.asarray(main_camera.GetViewUp(), dtype=float)))
+    flip = np.diag([-1.0, 1.0, 1.0, 1.0])
+    camera.SetExplicitProjectionTransformMatrix(_vtk_matrix(np.asarray(projection) @ flip))
+    camera.UseExplicitProjectionTransformMatrixOn()
 
 
 def _outline(points: np.ndarray, limit: int = 4096) -> np.ndarray:

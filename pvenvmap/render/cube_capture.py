@@ -116,7 +116,11 @@ class CubeCapture:
         self.faces_rendered = 0
 
     def _sync(
-        self, props: Sequence[vtkProp3D], lights: Sequence[vtkLight], background: ArrayLike
+        self,
+        props: Sequence[vtkProp3D],
+        lights: Sequence[vtkLight],
+        background: ArrayLike,
+        environment_rotation,
     ) -> None:
         if [id(p) for p in props] != [id(p) for p in self._props]:
             for ren in self.renderers:
@@ -129,6 +133,8 @@ class CubeCapture:
             for light in lights:
                 ren.AddLight(light)
             ren.SetBackground(*background)
+            if environment_rotation is not None:
+                ren.SetEnvironmentRotationMatrix(environment_rotation)
 
     def capture(
         self,
@@ -143,6 +149,7 @@ class CubeCapture:
         clip: ArrayLike,
         faces: ArrayLike | None = None,
         before_face=None,
+        environment_rotation=None,
     ) -> None:
         """Render faces into the atlas.
 
@@ -168,8 +175,10 @@ class CubeCapture:
             Called with each face's eye-to-world rotation (columns right, up,
             back) and the capture position before it renders, so that other
             reflectors in view can orient their own lookups to the face camera.
+        environment_rotation : vtkMatrix3x3, optional
+            The face renderers' environment rotation (the main view's).
         """
-        self._sync(props, lights, background)
+        self._sync(props, lights, background, environment_rotation)
         width, height = cube.ATLAS_COLUMNS * face_size, cube.ATLAS_ROWS * face_size
         self.atlas.ensure_size(width, height)
         self.face_size, self.scale = face_size, scale

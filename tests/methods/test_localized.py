@@ -30,7 +30,8 @@ def test_localized_follows_each_ray_from_the_surface(scene, psnr, wrong, gain):
 def test_with_nothing_to_hit_the_lookup_falls_back_to_the_map_never_to_black(make_plotter):
     pl = make_plotter(window_size=(120, 120))
     pl.background_color = (0.2, 0.4, 0.6)
-    pl.add_mesh(pv.Sphere(), dynamic_reflection={"method": "localized"})
+    # environment="scene": the background itself, not the studio an empty scene gets
+    pl.add_mesh(pv.Sphere(), dynamic_reflection={"method": "localized", "environment": "scene"})
     pl.camera_position = [(0, -3, 0), (0, 0, 0), (0, 0, 1)]
     image = pl.screenshot()
     np.testing.assert_allclose(
