@@ -25,6 +25,7 @@ from .options import ReflectionOptions
 from .render import actor_data
 from .render.backdrop import Backdrop, load_environment
 from .render.cube_capture import scene_props, world_lights
+from .render.material import Material
 from .render.proxies import ProxyCache
 
 if TYPE_CHECKING:
@@ -134,7 +135,8 @@ class DynamicReflection:
         """The method's name: the option's, or under ``"auto"`` the one chosen now."""
         if self.options.method != auto.AUTO:
             return self.options.method
-        key = (actor_data.change_key(self.actor), self._props_state)  # data included
+        glossy = Material.of(self.actor).glossy
+        key = (actor_data.change_key(self.actor), self._props_state, glossy)  # data included
         if key != self._choice_key or self.choice is None:
             self._choice_key = key
             self.choice = auto.choose(
@@ -142,6 +144,7 @@ class DynamicReflection:
                 props=props,
                 nearest_ratio=auto.nearest_ratio(props, self.centroid(), self._radius()),
                 concave=self.checks.concave,
+                glossy=glossy,
             )
         return self.choice.name
 
@@ -253,7 +256,8 @@ class DynamicReflection:
             # each tile's size would change the map's and recapture it for nothing.  An
             # interactive frame (a zoom under way) keeps its map until the still frame.
             return self.face_size
-        return sizing.auto_face_size(self.screen_diameter())
+        # A rough material blurs the map: its lobe needs fewer texels (geometry/ggx.py).
+        return min(sizing.auto_face_size(self.screen_diameter()), self.method.face_size_cap)
 
     def _scene_key(self, lights: Sequence[vtkLight], eye_to_world: np.ndarray, face_size):
         scene = self._props_state
@@ -280,6 +284,7 @@ class DynamicReflection:
             scene,
             light_key,
             self._backdrop_key,
+            self.method.map_key,
             tuple(np.round(self.centroid(), 12)),
             view,
             face_size,
@@ -331,6 +336,7 @@ class DynamicReflection:
         self.method.update_shading(data)
         face_size = self.next_face_size()
         lights = world_lights(self.renderer)  # once a frame: the key and the capture share it
+        self.method.scene_lights = lights  # a PBR material's highlights
         self._backdrop_key = self.backdrop.update(self.renderer, props)
         key = self._scene_key(lights, eye_to_world, face_size)
         if not self._pending_views and self._wants_capture(key):
@@ -424,6 +430,7 @@ class DynamicReflection:
             parallel = bool(self.renderer.GetActiveCamera().GetParallelProjection())
         if eye_position is None:
             eye_position = np.asarray(self.renderer.GetActiveCamera().GetPosition(), float)
+        self.method.map_frame = self._map_frame
         self.method.face_view(
             self._map_frame.T @ eye_to_world, parallel=parallel, eye_position=eye_position
         )

@@ -62,6 +62,7 @@ def _cheap_ibl(pl):
     pl.renderer.GetEnvMapPrefiltered().SetPrefilterMaxSamples(16)
     pl.renderer.GetEnvMapPrefiltered().SetPrefilterLevels(2)
     pl.renderer.SetUseSphericalHarmonics(False)
+    pl.renderer.GetEnvMapIrradiance().SetIrradianceSize(8)
 
 
 def _environment_mirror(texture, **mesh):

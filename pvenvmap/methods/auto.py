@@ -59,6 +59,7 @@ def choose(
     props: Sequence[vtkProp3D],
     nearest_ratio: float,
     concave: bool,
+    glossy: bool = False,
 ) -> Choice:
     """The method for ``actor``.
 
@@ -73,6 +74,10 @@ def choose(
         reflector radii (``inf`` when there is none).
     concave : bool
         Whether the reflector sees itself.
+    glossy : bool, default: False
+        Whether its PBR material is rough (:mod:`pvenvmap.render.material`): ``planar``
+        has no cube atlas to blur, so a rough flat reflector is ``localized`` (exact
+        where the planar mirror would be, near objects included, and blurred).
 
     Returns
     -------
@@ -80,6 +85,12 @@ def choose(
     """
     points = world_points(actor)
     if is_flat(points):
+        if glossy:
+            return Choice(
+                "localized",
+                "the reflector is flat and rough: the distance-corrected map, blurred by its "
+                "roughness (a planar mirror has no blur)",
+            )
         return Choice("planar", "the reflector is flat: a planar mirror is exact")
     if concave:
         return Choice(

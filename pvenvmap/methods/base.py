@@ -114,11 +114,23 @@ class Method:
     """Accuracy-warning causes this method gets right (``"near"``, ``"concave"``):
     no warning is given for them."""
 
+    @property
+    def face_size_cap(self) -> int:
+        """The largest face the map needs (a rough material's blur needs fewer texels)."""
+        return 1 << 30
+
+    @property
+    def map_key(self) -> tuple:
+        """What besides the scene the map depends on (a rough material's roughness)."""
+        return ()
+
     def __init__(self, renderer: vtkRenderer, actor: vtkActor, options: ReflectionOptions) -> None:
         self.renderer = renderer
         self.actor = actor
         self.options = options
         self.window = renderer.GetRenderWindow()
+        self.scene_lights: Sequence[Any] = []  # the frame's world lights (set each frame)
+        self.map_frame = np.eye(3)  # the frame the map shown now was captured in
 
     @classmethod
     def check(cls, actor: vtkActor, data: vtkDataSet, options: ReflectionOptions) -> None:

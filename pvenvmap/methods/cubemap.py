@@ -152,6 +152,7 @@ class CubeMapMethod(ShadedMethod, CubeFacesMethod):
         return self.capture.scale
 
     def prepare(self, background: Sequence[float]) -> None:
+        super().prepare(background)
         if self.map_target.size == (0, 0):
             self.map_target.ensure_size(1, 1)
             self.map_target.clear(background)
@@ -159,7 +160,17 @@ class CubeMapMethod(ShadedMethod, CubeFacesMethod):
     def finish(self, job: CaptureJob) -> None:
         atlas = self.capture.atlas
         self.map_target.ensure_size(*atlas.size)
-        self._copier.copy(atlas, self.map_target, (0, 0, *atlas.size))
+        if self.material.glossy:  # convolved straight into the map shown
+            self.glossy.filter(
+                atlas,
+                roughness=self.material.roughness,
+                scale=self.capture.scale,
+                destination=self.map_target,
+            )
+        else:
+            self._copier.copy(atlas, self.map_target, (0, 0, *atlas.size))
+        if self.material.pbr:
+            self.glossy.irradiance(self.map_target, scale=self.capture.scale)
 
     def release(self) -> None:
         super().release()

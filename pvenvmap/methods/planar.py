@@ -85,6 +85,7 @@ class PlanarMethod(ShadedMethod):
     flat_only: ClassVar[bool] = True
     exact_for: ClassVar[frozenset[str]] = frozenset({"near"})
     uniforms: ClassVar[tuple[str, ...]] = ("pvenvmapMCToMirror",)
+    shades_material: ClassVar[bool] = False  # its map is no cube atlas (docs/materials.md)
 
     def __init__(self, renderer: vtkRenderer, actor: vtkActor, options: ReflectionOptions) -> None:
         super().__init__(renderer, actor, options)

@@ -6,15 +6,20 @@ from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
-from ..render import surface_shader
+from ..render import material, surface_shader
+from ..render.glossy import GlossyFilter
+from ..render.material import Material
 from ..render.surface_shader import ShaderVariant
 from .base import Method
 
 if TYPE_CHECKING:
+    from collections.abc import Sequence
+
     from vtkmodules.vtkCommonDataModel import vtkDataSet
     from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer, vtkTexture
 
     from ..options import ReflectionOptions
+    from ..render.framebuffers import RenderTarget
 
 
 class ShadedMethod(Method):
@@ -29,10 +34,16 @@ class ShadedMethod(Method):
     uniforms: ClassVar[tuple[str, ...]] = ()
     """The method's own custom uniforms (beyond the shared ones), removed with its shader."""
 
+    shades_material: ClassVar[bool] = True
+    """Whether a PBR reflector's material shades the reflection (:mod:`pvenvmap.render.material`):
+    the methods whose map is a cube atlas (its GGX convolution and irradiance)."""
+
     def __init__(self, renderer: vtkRenderer, actor: vtkActor, options: ReflectionOptions) -> None:
         super().__init__(renderer, actor, options)
         self._code: list | None = None
         self._variant: ShaderVariant | None = None
+        self.material = Material.of(actor) if self.shades_material else Material()
+        self.glossy = GlossyFilter(self.window)
 
     @classmethod
     def lookup(cls, variant: ShaderVariant) -> list[tuple[str, str, str]]:
@@ -70,7 +81,8 @@ class ShadedMethod(Method):
     ) -> ShaderVariant:
         """The shader variant ``actor`` needs now."""
         reflectivity = surface_shader.mirror_reflectivity(actor, options.reflectivity)
-        return ShaderVariant.of(actor, data, lit=reflectivity < 1.0)
+        pbr = cls.shades_material and Material.of(actor).pbr
+        return ShaderVariant.of(actor, data, lit=reflectivity < 1.0, pbr=pbr)
 
     @classmethod
     def check(cls, actor: vtkActor, data: vtkDataSet, options: ReflectionOptions) -> None:
@@ -84,15 +96,54 @@ class ShadedMethod(Method):
         self._code = self._code_for(self._variant)
         surface_shader.install(self.actor, self._code)
         self.actor.GetProperty().SetTexture(surface_shader.TEXTURE_NAME, self.map_texture())
+        self._bind_irradiance()
         parallel = bool(self.renderer.GetActiveCamera().GetParallelProjection())
         self._set_uniforms(np.eye(3), scale=1.0, parallel=parallel)
+        # VTK declares a custom uniform once it has a value: the PBR code needs them all.
+        count, values = material.light_floats([], np.eye(3), np.zeros(3))
+        material.set_uniforms(self.actor, self.material, count, values)
 
     def update_shading(self, data: vtkDataSet) -> None:
+        if self.shades_material:
+            self.material = Material.of(self.actor)
         variant = self.variant_for(self.actor, data, self.options)
         if variant != self._variant:
             code = self._code_for(variant)  # raises before the old code is removed
             self._variant = variant
             self._replace_code(code)
+            self._bind_irradiance()
+
+    def _bind_irradiance(self) -> None:
+        """The irradiance atlas on the property while the PBR code samples it."""
+        prop = self.actor.GetProperty()
+        if self._variant is not None and self._variant.pbr:
+            prop.SetTexture(material.IRRADIANCE_TEXTURE, self.glossy.irradiance_target.texture)
+        else:
+            prop.RemoveTexture(material.IRRADIANCE_TEXTURE)
+
+    def prepare(self, background: Sequence[float]) -> None:
+        # The irradiance is sampled before the first capture too (another reflector's).
+        target = self.glossy.irradiance_target
+        if target.size == (0, 0):
+            target.ensure_size(1, 1)
+            target.clear(background)
+
+    @property
+    def face_size_cap(self) -> int:
+        return self.material.face_size_cap
+
+    @property
+    def map_key(self) -> tuple:
+        return (self.material.roughness,) if self.material.glossy else ()
+
+    def shown_atlas(self, atlas: RenderTarget, scale: float) -> RenderTarget:
+        """The atlas the reflection shows: ``atlas`` itself, or its GGX convolution for a
+        rough material; a PBR material's irradiance is made from it too."""
+        if self.material.glossy:
+            atlas = self.glossy.filter(atlas, roughness=self.material.roughness, scale=scale)
+        if self.material.pbr:
+            self.glossy.irradiance(atlas, scale=scale)
+        return atlas
 
     def _replace_code(self, code: list) -> None:
         """Install ``code`` in place of the installed code, keeping the uniforms' values."""
@@ -104,6 +155,9 @@ class ShadedMethod(Method):
         self, eye_to_map: np.ndarray, *, parallel: bool, eye_position: np.ndarray
     ) -> None:
         self._set_uniforms(eye_to_map, scale=self.lookup_scale, parallel=parallel)
+        if self._variant is not None and self._variant.pbr:
+            count, values = material.light_floats(self.scene_lights, self.map_frame, eye_position)
+            material.set_uniforms(self.actor, self.material, count, values)
 
     def _set_uniforms(self, eye_to_map: np.ndarray, *, scale: float, parallel: bool) -> None:
         surface_shader.set_uniforms(
@@ -123,7 +177,9 @@ class ShadedMethod(Method):
             shader_property.GetVertexCustomUniforms(),
             shader_property.GetFragmentCustomUniforms(),
         ):
-            for name in self.uniforms:
+            for name in (*self.uniforms, *material.UNIFORMS):
                 stage.RemoveUniform(name)
         self.actor.GetProperty().RemoveTexture(surface_shader.TEXTURE_NAME)
+        self.actor.GetProperty().RemoveTexture(material.IRRADIANCE_TEXTURE)
+        self.glossy.release()
         super().release()

@@ -55,8 +55,13 @@ class SphereMapMethod(ShadedMethod, CubeFacesMethod):
         shade = surface_shader.shade(
             "texture(pvenvmapTexture, pvenvmapSphereMap(pvenvmapR)).rgb", variant
         )
+        # A PBR material's irradiance is an atlas of the faces.  Imported here: importing
+        # the cube map's module first would register it first (methods.names()'s order).
+        from .cubemap import cube_lookup_glsl
+
+        cube = cube_lookup_glsl() if variant.pbr else ""
         return [
-            ("fragment", "//VTK::Light::Dec", "//VTK::Light::Dec\n" + SPHEREMAP_LOOKUP),
+            ("fragment", "//VTK::Light::Dec", "//VTK::Light::Dec\n" + SPHEREMAP_LOOKUP + cube),
             (
                 "fragment",
                 "//VTK::Light::Impl",
@@ -72,6 +77,7 @@ class SphereMapMethod(ShadedMethod, CubeFacesMethod):
         return self.capture.scale
 
     def prepare(self, background: Sequence[float]) -> None:
+        super().prepare(background)
         target = self.remap.target
         if target.size == (0, 0):
             target.ensure_size(1, 1)
@@ -81,6 +87,7 @@ class SphereMapMethod(ShadedMethod, CubeFacesMethod):
         size = sizing.map_size(job.face_size, screen_diameter=job.screen_diameter)
         subdivisions = sizing.disc_subdivisions(self.options.subdivisions, job.face_size, size)
         self.remap.set_mesh(subdivisions, self.capture.scale)
+        self.remap.set_source(self.shown_atlas(self.capture.atlas, self.capture.scale))
         self.remap.render(size, job.background)
 
     def images(self) -> dict[str, np.ndarray]:

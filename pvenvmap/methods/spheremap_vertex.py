@@ -29,6 +29,7 @@ class SphereMapVertexMethod(SphereMapMethod):
     texgen makes them.  Needs point normals (smooth shading)."""
 
     name: ClassVar[str] = "spheremap_vertex"
+    shades_material: ClassVar[bool] = False  # the seed's per-vertex texgen, as it was
 
     @classmethod
     def lookup(cls, variant: ShaderVariant):

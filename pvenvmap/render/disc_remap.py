@@ -114,6 +114,11 @@ class DiscRemap:
         self._mesh_key = None
         self.mesh: spheremap.DiscMesh | None = None
 
+    def set_source(self, atlas: RenderTarget) -> None:
+        """Remap ``atlas`` (the capture's, or its GGX convolution) from now on."""
+        if self.actor.GetTexture() is not atlas.texture:
+            self.actor.SetTexture(atlas.texture)
+
     def set_mesh(self, subdivisions: int, scale: float) -> None:
         """Regenerate the disc mesh when its parameters change."""
         key = (subdivisions, round(scale, 12))

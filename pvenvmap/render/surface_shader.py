@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from . import material
 from .vtk_classes import VTK_FLAT, VTK_SURFACE
 
 if TYPE_CHECKING:
@@ -89,7 +90,7 @@ _FACET_NORMAL_FRAGMENT = [
 ]
 
 
-def surface_replacements(*, point_normals: bool) -> list[tuple[str, str, str]]:
+def surface_replacements(*, point_normals: bool, pbr: bool = False) -> list[tuple[str, str, str]]:
     """Replacements that give every primitive an eye-space position and normal.
 
     Parameters
@@ -97,6 +98,8 @@ def surface_replacements(*, point_normals: bool) -> list[tuple[str, str, str]]:
     point_normals : bool
         Whether VTK uploads point normals for the actor (smooth shading and
         a ``Normals`` array); otherwise each facet's own normal is used.
+    pbr : bool, default: False
+        Also declare the PBR material's uniforms and functions (:mod:`material`).
 
     Returns
     -------
@@ -105,9 +108,11 @@ def surface_replacements(*, point_normals: bool) -> list[tuple[str, str, str]]:
         so that VTK adds nothing of its own there.
     """
     vertex = _SURFACE_VERTEX + (_POINT_NORMAL_VERTEX if point_normals else [])
-    fragment = _SURFACE_FRAGMENT + (
-        _POINT_NORMAL_FRAGMENT if point_normals else _FACET_NORMAL_FRAGMENT
-    )
+    surface = _SURFACE_FRAGMENT
+    if pbr:
+        tag, code = surface[0]
+        surface = [(tag, code + material.PBR_DECLARATIONS), *surface[1:]]
+    fragment = surface + (_POINT_NORMAL_FRAGMENT if point_normals else _FACET_NORMAL_FRAGMENT)
     return [("vertex", tag, code) for tag, code in vertex] + [
         ("fragment", tag, code) for tag, code in fragment
     ]
@@ -123,6 +128,8 @@ def shade(env_expression: str, variant: ShaderVariant) -> str:
     """GLSL that writes the fragment's colour from the environment colour expression."""
     lit, edges = variant.lit, variant.edges
     tail = _EDGES if edges else ""
+    if variant.pbr:
+        return material.pbr_shade(env_expression, material.IRRADIANCE_LOOKUP) + tail
     if not lit:
         return (
             f"""
@@ -171,20 +178,32 @@ class ShaderVariant:
         Whether VTK uploads point normals (:func:`surface_replacements`).
     edges : bool, default: False
         Whether the actor shows its edges (``show_edges=True``).
+    pbr : bool, default: False
+        Whether the reflector is shaded with its PBR material (:mod:`material`):
+        Fresnel, irradiance and the lights' highlights, in place of the
+        ``reflectivity`` mix (``lit`` is then False).
     """
 
     lit: bool = False
     point_normals: bool = True
     edges: bool = False
+    pbr: bool = False
 
     @classmethod
-    def of(cls, actor: vtkActor, data: vtkDataSet, *, lit: bool) -> ShaderVariant:
+    def of(
+        cls, actor: vtkActor, data: vtkDataSet, *, lit: bool, pbr: bool = False
+    ) -> ShaderVariant:
         """The variant ``actor`` needs for the data set ``data`` it draws now."""
         prop = actor.GetProperty()
         point_normals = (
             prop.GetInterpolation() != VTK_FLAT and data.GetPointData().GetNormals() is not None
         )
-        return cls(lit=lit, point_normals=bool(point_normals), edges=bool(prop.GetEdgeVisibility()))
+        return cls(
+            lit=lit and not pbr,
+            point_normals=bool(point_normals),
+            edges=bool(prop.GetEdgeVisibility()),
+            pbr=pbr,
+        )
 
 
 def replacements(
@@ -206,7 +225,7 @@ def replacements(
         replaces the tag, and begins with the tag wherever VTK's own code for
         it stays.  :func:`surface_replacements` come first.
     """
-    out = surface_replacements(point_normals=variant.point_normals)
+    out = surface_replacements(point_normals=variant.point_normals, pbr=variant.pbr)
     # VTK multiplies by a texture at //VTK::TCoord::Impl; the reflector's
     # texture is applied here instead, so that step is dropped.
     out.append(("fragment", "//VTK::TCoord::Impl", ""))
