@@ -404,7 +404,7 @@ class DynamicReflection:
             screen_diameter=self.screen_diameter(),
             concave=self.checks.concave,
             before_view=self._before_view if self._others else None,
-            environment_rotation=self.renderer.GetEnvironmentRotationMatrix(),
+            environment=self.renderer,
         )
 
     def prepare(self) -> None:

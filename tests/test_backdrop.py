@@ -316,3 +316,21 @@ def test_a_skybox_turned_by_the_environment_rotation_turns_in_the_mirror_too(cub
     }.items():
         expected = _seen_directly(cube_map, direction, rotation)
         assert np.abs(image[row, column] - expected).max() < 60, (direction, image[row, column])
+
+
+def test_a_pbr_actor_beside_the_mirror_is_lit_by_the_environment_texture_in_the_capture(
+    cube_map,
+):
+    """The captures share the main renderer's image-based lighting (and its prefiltered
+    textures): a VTK PBR metal beside the mirror showed black in the reflection."""
+    pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
+    pl.set_environment_texture(cube_map)
+    _cheap_ibl(pl)
+    pl.add_mesh(pv.Sphere(center=(2.5, 0, 0)), pbr=True, metallic=1.0, roughness=0.1)
+    actor = pl.add_mesh(_sphere(), dynamic_reflection={"method": "cubemap", "resolution": 64})
+    _view(pl)
+    pl.screenshot()
+    atlas = pl.reflections[actor].images()["atlas"].astype(int)
+    pl.close()
+    # the environment has no dark colour: a dark texel is the PBR sphere left unlit
+    assert np.count_nonzero(atlas.max(axis=2) < 40) < 0.002 * atlas[..., 0].size

@@ -57,9 +57,9 @@ class CaptureJob:
         Called with each capture camera's eye-to-world rotation and world
         position before it renders (other reflectors in view turn their
         lookups to it).
-    environment_rotation : vtkMatrix3x3 or None
-        The main renderer's environment rotation, shared by the capture renderers: a
-        skybox in a capture turns as in the main view.
+    environment : vtkRenderer or None
+        The main renderer, whose environment the capture renderers share
+        (:func:`pvenvmap.render.cube_capture.share_environment`).
     """
 
     props: Sequence[Any]
@@ -72,7 +72,7 @@ class CaptureJob:
     screen_diameter: float
     concave: bool = False
     before_view: Callable[[np.ndarray, np.ndarray], None] | None = None
-    environment_rotation: Any = None
+    environment: Any = None
 
 
 class Method:

@@ -56,7 +56,7 @@ class CubeFacesMethod(Method):
             clip=job.clip,
             faces=views,
             before_face=job.before_view,
-            environment_rotation=job.environment_rotation,
+            environment=job.environment,
         )
 
     def images(self) -> dict[str, np.ndarray]:

@@ -357,7 +357,7 @@ class LocalizedMethod(CubeMapMethod):
                 scale=scale,
                 clip=clip,
                 before_face=job.before_view,
-                environment_rotation=job.environment_rotation,
+                environment=job.environment,
             )
             distance.run(capture.atlas, *clip)
             fars.append(float(clip[1]))

@@ -22,7 +22,7 @@ from ..geometry import mirror
 from ..render import surface_shader
 from ..render import vtk_classes as vtk
 from ..render.actor_data import change_key, mapper_input, matrix_to_numpy, world_surface
-from ..render.cube_capture import detach_props
+from ..render.cube_capture import detach_props, share_environment
 from ..render.framebuffers import (
     RenderTarget,
     mirrored_winding,
@@ -253,8 +253,8 @@ class PlanarMethod(ShadedMethod):
             self._skies = skies
         ren.SetPreserveColorBuffer(bool(skies))
         for renderer in (ren, sky):
-            if job.environment_rotation is not None:
-                renderer.SetEnvironmentRotationMatrix(job.environment_rotation)
+            if job.environment is not None:
+                share_environment(job.environment, renderer)
         ren.RemoveAllLights()
         for light in job.lights:
             ren.AddLight(light)

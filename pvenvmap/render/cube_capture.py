@@ -90,6 +90,28 @@ def world_lights(renderer: vtkRenderer) -> list:
     return out
 
 
+def share_environment(main: vtkRenderer, capture: vtkRenderer) -> None:
+    """Give a capture renderer the main renderer's environment.
+
+    Its rotation, so that a skybox turns as in the main view; and its image-based lighting
+    (``set_environment_texture``), so that a PBR actor in the environment is lit as the
+    main view lights it.  The prefiltered textures are the main renderer's own objects:
+    VTK computes them once, where each renderer's own would compute them again (seconds on
+    a software GL).
+    """
+    capture.SetEnvironmentRotationMatrix(main.GetEnvironmentRotationMatrix())
+    texture = main.GetEnvironmentTexture()
+    lit = texture is not None and bool(main.GetUseImageBasedLighting())
+    if lit:
+        if capture.GetEnvironmentTexture() is not texture:
+            capture.SetEnvironmentTexture(texture)
+        capture.SetEnvMapPrefiltered(main.GetEnvMapPrefiltered())
+        capture.SetEnvMapIrradiance(main.GetEnvMapIrradiance())
+        capture.SetEnvMapLookupTable(main.GetEnvMapLookupTable())
+        capture.SetUseSphericalHarmonics(main.GetUseSphericalHarmonics())
+    capture.SetUseImageBasedLighting(lit)
+
+
 class CubeCapture:
     """Six face renderers and the 2x3 atlas they fill.
 
@@ -120,7 +142,7 @@ class CubeCapture:
         props: Sequence[vtkProp3D],
         lights: Sequence[vtkLight],
         background: ArrayLike,
-        environment_rotation,
+        environment,
     ) -> None:
         if [id(p) for p in props] != [id(p) for p in self._props]:
             for ren in self.renderers:
@@ -133,8 +155,8 @@ class CubeCapture:
             for light in lights:
                 ren.AddLight(light)
             ren.SetBackground(*background)
-            if environment_rotation is not None:
-                ren.SetEnvironmentRotationMatrix(environment_rotation)
+            if environment is not None:
+                share_environment(environment, ren)
 
     def capture(
         self,
@@ -149,7 +171,7 @@ class CubeCapture:
         clip: ArrayLike,
         faces: ArrayLike | None = None,
         before_face=None,
-        environment_rotation=None,
+        environment=None,
     ) -> None:
         """Render faces into the atlas.
 
@@ -175,10 +197,10 @@ class CubeCapture:
             Called with each face's eye-to-world rotation (columns right, up,
             back) and the capture position before it renders, so that other
             reflectors in view can orient their own lookups to the face camera.
-        environment_rotation : vtkMatrix3x3, optional
-            The face renderers' environment rotation (the main view's).
+        environment : vtkRenderer, optional
+            The main renderer, whose environment the faces share (:func:`share_environment`).
         """
-        self._sync(props, lights, background, environment_rotation)
+        self._sync(props, lights, background, environment)
         width, height = cube.ATLAS_COLUMNS * face_size, cube.ATLAS_ROWS * face_size
         self.atlas.ensure_size(width, height)
         self.face_size, self.scale = face_size, scale

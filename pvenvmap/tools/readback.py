@@ -64,7 +64,7 @@ class ReadbackSphereMap(SphereMapMethod):
         scale = self.capture_scale(face_size)
         frames = self.frames(job.map_frame)
         capture = self.capture
-        capture._sync(job.props, job.lights, job.background, job.environment_rotation)
+        capture._sync(job.props, job.lights, job.background, job.environment)
         self.face_target.ensure_size(face_size, face_size)
         capture.face_size, capture.scale = face_size, scale
         atlas = self._cpu_pixels
