@@ -11,6 +11,9 @@ at a reflector follows the mirror direction about the interpolated normal:
 - ``mode="centroid"``: from the reflector's centroid with the reflector
   itself hidden, what an ideal environment map can show.
 
+A reflector drawn with VTK's PBR model reflects with its material: Fresnel, and for a
+rough one the GGX lobe, sampled by Monte Carlo (:mod:`pvenvmap.truth.glossy`).
+
 Lighting is not modelled: compare against scenes whose environment is
 unlit (``lighting=False``), as the tests and the chart do.
 """
@@ -24,8 +27,8 @@ import numpy as np
 import trimesh
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
-from ..geometry import camera_rays, spheremap
-from . import ray_mesh
+from ..geometry import camera_rays, ggx, spheremap
+from . import glossy, ray_mesh
 
 if TYPE_CHECKING:
     import pyvista as pv
@@ -54,6 +57,10 @@ class SceneMesh:
     color : (3,) float
         Solid colour when nothing above is set.
     reflector : bool
+    roughness : float
+        A PBR reflector's roughness (its reflection is then glossy, :mod:`glossy`).
+    f0 : (3,) float or None
+        A PBR reflector's linear normal-incidence reflectance; None: a perfect mirror.
     """
 
     vertices: np.ndarray
@@ -66,6 +73,8 @@ class SceneMesh:
     interpolate_texture: bool = True
     color: np.ndarray = field(default_factory=lambda: np.ones(3))
     reflector: bool = False
+    roughness: float = 0.0
+    f0: np.ndarray | None = None
 
     @property
     def centroid(self) -> np.ndarray:
@@ -200,6 +209,7 @@ def _shade(
     mode: str,
     depth: int,
     hidden: frozenset,
+    glossy_rays: bool = True,
 ):
     hits, which, tri = scene.cast(origins, directions, hidden)
     colors = np.repeat(scene.background[None], len(origins), axis=0)
@@ -212,13 +222,30 @@ def _shade(
         if depth <= 0:
             colors[sel] = 0.0  # out of bounces: black, as a real mirror chain fades
             continue
-        r = spheremap.reflect(directions[sel], hits.normals[sel])
         if mode == "surface":
             start = hits.points[sel] + hits.normals[sel] * (1e-6 * scene.scale)
-            colors[sel] = _shade(scene, start, r, mode, depth - 1, frozenset())
+            again = frozenset()
         else:
             start = np.repeat(mesh.centroid[None], sel.sum(), axis=0)
-            colors[sel] = _shade(scene, start, r, mode, depth - 1, frozenset({int(index)}))
+            again = frozenset({int(index)})
+        if mesh.f0 is not None and mesh.roughness > 0.0 and glossy_rays:
+            # Glossy: many rays per pixel; the bounces after them are mirror rays (a
+            # tree of glossy rays would cost the count to the power of the bounces).
+            count = glossy.SAMPLES
+            rays, weights, v_dot_h = glossy.sample_rays(
+                directions[sel], hits.normals[sel], mesh.roughness, count
+            )
+            seen = _shade(
+                scene, np.repeat(start, count, axis=0), rays, mode, depth - 1, again, False
+            )
+            colors[sel] = glossy.combine(seen, weights, v_dot_h, mesh.f0, count)
+            continue
+        r = spheremap.reflect(directions[sel], hits.normals[sel])
+        seen = _shade(scene, start, r, mode, depth - 1, again, glossy_rays)
+        if mesh.f0 is not None:  # a smooth PBR surface: its Fresnel weight, no blur
+            n_dot_v = np.clip(-np.sum(directions[sel] * hits.normals[sel], axis=1), 0.0, 1.0)
+            seen = glossy.combine(seen, np.ones(len(seen)), n_dot_v, mesh.f0, 1)
+        colors[sel] = seen
     return colors
 
 
@@ -285,6 +312,9 @@ def _actor_mesh(actor: vtkActor, reflector: bool) -> SceneMesh:
         color=np.array(prop.GetColor(), dtype=float),
         reflector=reflector,
     )
+    if reflector and prop.GetInterpolation() == 3:  # VTK_PBR: the material shapes it
+        mesh.roughness = float(prop.GetRoughness())
+        mesh.f0 = ggx.base_f0(np.asarray(prop.GetColor(), float) ** 2.2, prop.GetMetallic())
     if mapper.GetScalarVisibility():
         colors = mapper.MapScalars(1.0)
         coordinates = mapper.GetColorCoordinates()
