@@ -211,3 +211,25 @@ def test_without_pbr_the_reflectivity_mix_is_as_before():
     pl.close()
     assert not variant.pbr
     assert pvenvmap.ReflectionOptions().reflectivity == 1.0
+
+
+def test_a_rough_flat_reflector_is_blurred_by_auto_and_planar_says_it_cannot():
+    pl = pv.Plotter(off_screen=True, window_size=(120, 120))
+    pl.add_mesh(pv.Cube(center=(0, 0, 1)), color="red")
+    floor = pl.add_mesh(
+        pv.Plane(i_size=4, j_size=4),
+        pbr=True,
+        metallic=1.0,
+        roughness=0.4,
+        dynamic_reflection=True,
+    )
+    assert pl.reflections[floor].method.name == "localized"
+    assert "rough" in pl.reflections[floor].reason
+    with pytest.warns(pvenvmap.ReflectionAccuracyWarning, match="sharp mirror"):
+        pl.add_mesh(
+            pv.Plane(center=(0, 0, -1), i_size=4, j_size=4),
+            pbr=True,
+            roughness=0.4,
+            dynamic_reflection={"method": "planar"},
+        )
+    pl.close()

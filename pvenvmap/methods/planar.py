@@ -13,11 +13,13 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import warnings
 from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 from vtkmodules.vtkCommonMath import vtkMatrix4x4
 
+from ..diagnostics import ReflectionAccuracyWarning
 from ..geometry import mirror
 from ..render import surface_shader
 from ..render import vtk_classes as vtk
@@ -29,6 +31,7 @@ from ..render.framebuffers import (
     saved_framebuffers,
     virtual_window,
 )
+from ..render.material import Material
 from ..render.surface_shader import ShaderVariant
 from .base import CaptureJob
 from .registry import register
@@ -160,6 +163,13 @@ class PlanarMethod(ShadedMethod):
         # VTK declares a custom uniform only once it has a value: set it
         # before the first draw compiles the shader.
         self.face_view(np.eye(3), parallel=False, eye_position=np.zeros(3))
+        if Material.of(self.actor).glossy:
+            warnings.warn(
+                "method 'planar' draws a rough PBR material as a sharp mirror (it has no "
+                "cube atlas to blur): method='auto' gives a rough flat reflector 'localized'",
+                ReflectionAccuracyWarning,
+                stacklevel=2,
+            )
 
     # -- per frame -------------------------------------------------------------------
     def view_key(self, renderer: vtkRenderer, eye_to_world: np.ndarray) -> bytes:
