@@ -26,6 +26,8 @@ METHODS = ("spheremap", "cubemap", "localized", "pbr_static")
 def material_scene(name: str, roughness: float):
     def add(plotter, options):
         actors = scenes.add_chart_scene(plotter, name, options)
+        # the truth models no lights: no highlights either (the scene itself is unlit)
+        plotter.remove_all_lights()
         for actor in actors:
             prop = actor.GetProperty()
             prop.SetInterpolationToPBR()
@@ -39,7 +41,7 @@ def material_scene(name: str, roughness: float):
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--window", type=int, default=256)
+    parser.add_argument("--window", type=int, default=192)
     parser.add_argument("--resolution", type=int, default=128)
     args = parser.parse_args()
     print("| scene | roughness | method | PSNR vs glossy truth (dB) | update / plain frame |")
