@@ -68,7 +68,7 @@ def sample_half_vectors(uv: ArrayLike, roughness: float) -> np.ndarray:
 
 
 def lobe_directions(roughness: float, count: int = 4096) -> tuple[np.ndarray, np.ndarray]:
-    """The split-sum lobe about +z: light directions and their weights (``N . L``).
+    """The split-sum lobe about +z: light directions and their weights (``dot(n, l)``).
 
     Returns
     -------
