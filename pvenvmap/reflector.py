@@ -135,8 +135,8 @@ class DynamicReflection:
         """The method's name: the option's, or under ``"auto"`` the one chosen now."""
         if self.options.method != auto.AUTO:
             return self.options.method
-        glossy = Material.of(self.actor).glossy
-        key = (actor_data.change_key(self.actor), self._props_state, glossy)  # data included
+        material = Material.of(self.actor)
+        key = (actor_data.change_key(self.actor), self._props_state, material)  # data included
         if key != self._choice_key or self.choice is None:
             self._choice_key = key
             self.choice = auto.choose(
@@ -144,7 +144,8 @@ class DynamicReflection:
                 props=props,
                 nearest_ratio=auto.nearest_ratio(props, self.centroid(), self._radius()),
                 concave=self.checks.concave,
-                glossy=glossy,
+                glossy=material.glossy,
+                roughness=material.roughness,
             )
         return self.choice.name
 

@@ -233,3 +233,18 @@ def test_a_rough_flat_reflector_is_blurred_by_auto_and_planar_says_it_cannot():
             dynamic_reflection={"method": "planar"},
         )
     pl.close()
+
+
+@pytest.mark.parametrize(("roughness", "method"), [(0.2, "localized"), (0.6, "cubemap")])
+def test_auto_gives_a_rough_reflector_near_objects_the_cube_map(roughness, method):
+    pl = pv.Plotter(off_screen=True, window_size=(120, 120))
+    pl.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
+    actor = pl.add_mesh(pv.Sphere(), pbr=True, roughness=roughness, dynamic_reflection=True)
+    pl.screenshot()
+    chosen = pl.reflections[actor].method.name
+    actor.prop.roughness = 0.0  # chosen again when the material changes
+    pl.render()
+    again = pl.reflections[actor].method.name
+    pl.close()
+    assert chosen == method
+    assert again == "localized"

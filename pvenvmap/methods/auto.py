@@ -36,6 +36,12 @@ FAR_RATIO = 64.0
 about one texel of 128-px faces (``1 / FAR_RATIO`` radians)."""
 
 
+ROUGH_ENOUGH = 0.5
+"""PBR roughness from which near objects need no search: against the glossy truth the cube
+map is as close as ``localized`` (near scene, 0.5: 18.9 dB against 18.2) at half the cost
+(``benchmarks/glossy_chart.py``, docs/materials.md); at 0.2 the search still gains 2 dB."""
+
+
 class Choice(NamedTuple):
     """A method chosen for a reflector, and why."""
 
@@ -60,6 +66,7 @@ def choose(
     nearest_ratio: float,
     concave: bool,
     glossy: bool = False,
+    roughness: float = 0.0,
 ) -> Choice:
     """The method for ``actor``.
 
@@ -78,6 +85,9 @@ def choose(
         Whether its PBR material is rough (:mod:`pvenvmap.render.material`): ``planar``
         has no cube atlas to blur, so a rough flat reflector is ``localized`` (exact
         where the planar mirror would be, near objects included, and blurred).
+    roughness : float, default: 0.0
+        Its PBR roughness: from :data:`ROUGH_ENOUGH` the blur hides the parallax an
+        environment map misses, and near objects get the cube map.
 
     Returns
     -------
@@ -96,6 +106,13 @@ def choose(
         return Choice(
             "localized",
             "the reflector is concave: the distance-corrected map follows each ray",
+        )
+    if nearest_ratio < FAR_RATIO and glossy and roughness >= ROUGH_ENOUGH:
+        return Choice(
+            "cubemap",
+            f"an object is {nearest_ratio:.3g} reflector radii away, but the reflector is "
+            f"rough (roughness {roughness:.2g}): its blur hides the parallax an environment "
+            "map misses",
         )
     if nearest_ratio < FAR_RATIO:
         return Choice(
