@@ -24,19 +24,12 @@ METHODS = ("spheremap", "cubemap", "localized", "pbr_static")
 
 
 def material_scene(name: str, roughness: float):
-    def add(plotter, options):
-        actors = scenes.add_chart_scene(plotter, name, options)
-        # the truth models no lights: no highlights either (the scene itself is unlit)
-        plotter.remove_all_lights()
-        for actor in actors:
-            prop = actor.GetProperty()
-            prop.SetInterpolationToPBR()
-            prop.SetMetallic(1.0)
-            prop.SetRoughness(roughness)
-            prop.SetColor(1.0, 1.0, 1.0)
-        return actors
-
-    return add
+    """The chart's scene ``name``, its reflectors a white PBR metal (scenes.add_chart_scene)."""
+    # at "0" a PBR metal too (a hair of roughness: add_chart_scene keeps 0 a plain mirror),
+    # so that the row shows the PBR shading's own error
+    return lambda plotter, options: scenes.add_chart_scene(
+        plotter, name, options, roughness=max(roughness, 1e-6)
+    )
 
 
 def main() -> None:

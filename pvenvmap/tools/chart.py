@@ -4,6 +4,8 @@ For each scene in :data:`pvenvmap.tools.scenes.CHART_SCENES`, each method and ea
 face size, :func:`pvenvmap.tools.measure.measure` times update frames
 (``update="always"``, so every frame recaptures: the cost of a live
 reflection) and measures the error against the ray-traced true mirror.  The
+roughness axis repeats it with the reflectors a white PBR metal of roughness 0.2 and 0.5,
+against the glossy truth (:mod:`pvenvmap.truth.glossy`), in panels of their own.  The
 result is a PNG with one panel per scene and the Pareto front marked, a CSV
 and a JSON of every point, and the angular-error table of the targets.
 """
@@ -35,6 +37,17 @@ if TYPE_CHECKING:
 FULL_SIZES = (32, 64, 128, 256, 512, 1024)
 QUICK_SIZES = (32, 128)
 
+ROUGHNESSES = (0.2, 0.5)
+"""The roughness axis: besides the mirrors, every method on a white PBR metal of these
+roughnesses, against the glossy truth, on :data:`ROUGH_SCENES` at :data:`ROUGH_SIZES`."""
+ROUGH_SCENES = ("far", "near", "floor")
+ROUGH_SIZES = (32, 128)
+
+
+def panel(scene: str, roughness: float) -> str:
+    """A point's panel: its scene, and its roughness where it has one."""
+    return scene if roughness <= 0.0 else f"{scene}, roughness {roughness:g}"
+
 
 def pareto_front(points: ArrayLike) -> list[int]:
     """Indices of points no other point beats in both time and error.
@@ -62,33 +75,53 @@ def run(
     methods=METHODS,
     window: int | None = None,
     frames: int = 7,
+    roughnesses=ROUGHNESSES,
+    rough_scenes=ROUGH_SCENES,
+    rough_sizes=ROUGH_SIZES,
 ):
-    """Measure every point.
+    """Measure every point: the mirrors, then the roughness axis.
 
     Returns
     -------
     list of Measurement
+        A rough point's ``scene`` is its panel (:func:`panel`).
     """
     window = window or max(sizes)
-    pairs = [(scene, method) for scene in scenes for method in methods if _applies(method, scene)]
+    jobs = [
+        (scene, method, size, 0.0)
+        for scene in scenes
+        for method in methods
+        if _applies(method, scene)
+        for size in sizes
+    ]
+    jobs += [
+        (scene, method, size, roughness)
+        for roughness in roughnesses
+        for scene in rough_scenes
+        for method in methods
+        if _applies(method, scene)
+        for size in rough_sizes
+    ]
     from tqdm import tqdm
 
-    progress = tqdm(total=len(pairs) * len(sizes), unit="point", file=sys.stderr)
+    progress = tqdm(total=len(jobs), unit="point", file=sys.stderr)
     out = []
-    for scene, method in pairs:
-        for size in sizes:
-            out.append(
-                measure.measure(
-                    lambda pl, opts, scene=scene: add_chart_scene(pl, scene, opts),
-                    scene=scene,
-                    method=method,
-                    resolution=size,
-                    window=window,
-                    frames=frames,
-                )
+    for scene, method, size, roughness in jobs:
+        out.append(
+            measure.measure(
+                lambda pl, opts, scene=scene, r=roughness: add_chart_scene(
+                    pl, scene, opts, roughness=r
+                ),
+                scene=panel(scene, roughness),
+                method=method,
+                resolution=size,
+                window=window,
+                frames=frames,
+                roughness=roughness,
             )
-            progress.set_postfix_str(f"{scene} {method} {size}px")
-            progress.update()
+        )
+        progress.set_postfix_str(f"{panel(scene, roughness)} {method} {size}px")
+        progress.update()
     progress.close()
     return out
 
@@ -246,7 +279,15 @@ def main(*, quick: bool, output_dir: str, replot: str | None = None) -> int:
     if replot:
         points, angular = load(replot)
     elif quick:
-        points = run(sizes=QUICK_SIZES, scenes=("far", "near", "floor"), window=200, frames=2)
+        points = run(
+            sizes=QUICK_SIZES,
+            scenes=("far", "near", "floor"),
+            window=200,
+            frames=2,
+            roughnesses=(0.5,),
+            rough_scenes=("near",),
+            rough_sizes=(32,),
+        )
         angular = angular_table(resolution=128, window=200)
     else:
         points = run()

@@ -45,6 +45,7 @@ class Measurement:
     psnr_centroid: float
     angular_p95: float = float("nan")
     angular_p99: float = float("nan")
+    roughness: float = 0.0
 
     @property
     def added_ms(self) -> float:
@@ -103,7 +104,14 @@ def error_against_truth(
 
 @quiet_accuracy_warnings()
 def measure(
-    add_scene, *, scene: str, method: str, resolution: int, window: int, frames: int = 5
+    add_scene,
+    *,
+    scene: str,
+    method: str,
+    resolution: int,
+    window: int,
+    frames: int = 5,
+    roughness: float = 0.0,
 ) -> Measurement:
     """Frame time and error of one method at one face size on one scene.
 
@@ -123,6 +131,9 @@ def measure(
         Square window edge (>= ``resolution``).
     frames : int
         Timed frames of each (median), after one warm-up.
+    roughness : float, default: 0.0
+        Recorded with the point: the reflectors' PBR roughness ``add_scene`` gave them
+        (the truth follows their material).
     """
     options = {"method": method, "resolution": resolution, "update": "always"}
     live, plain = new_plotter(window), new_plotter(window)
@@ -153,6 +164,7 @@ def measure(
         wrong_fraction=surface["wrong_fraction"],
         mean_error_centroid=centroid["mean_error"],
         psnr_centroid=centroid["psnr"],
+        roughness=float(roughness),
     )
 
 

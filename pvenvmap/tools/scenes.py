@@ -120,7 +120,9 @@ def direction_sky(
 CHART_SCENES = ("far", "near", "concave", "two", "floor")
 
 
-def add_chart_scene(plotter: pv.Plotter, name: str, options: dict) -> list:
+def add_chart_scene(
+    plotter: pv.Plotter, name: str, options: dict, *, roughness: float = 0.0
+) -> list:
     """One of the chart's scenes, unlit so the ray-traced truth applies.
 
     Parameters
@@ -134,6 +136,10 @@ def add_chart_scene(plotter: pv.Plotter, name: str, options: dict) -> list:
     options : dict or False
         ``dynamic_reflection`` options for the reflectors; ``False`` draws
         them as plain actors (the benchmark's baseline frame).
+    roughness : float, default: 0.0
+        Above 0, the reflectors are a white PBR metal of that roughness (the glossy truth,
+        :mod:`pvenvmap.truth.glossy`, reflects with the same material) and the lights
+        are removed: the truth models none, and the scene itself is unlit.
 
     Returns
     -------
@@ -185,6 +191,14 @@ def add_chart_scene(plotter: pv.Plotter, name: str, options: dict) -> list:
             plotter.add_mesh(sphere.translate((-1.3, 0, 0)), dynamic_reflection=options),
             plotter.add_mesh(sphere.translate((1.3, 0, 0)), dynamic_reflection=options),
         ]
+    if roughness > 0.0:
+        plotter.remove_all_lights()
+        for actor in reflectors:
+            prop = actor.GetProperty()
+            prop.SetInterpolationToPBR()
+            prop.SetMetallic(1.0)
+            prop.SetRoughness(float(roughness))
+            prop.SetColor(1.0, 1.0, 1.0)
     plotter.camera_position = [(0.6, -4.2, 1.6), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
     if name == "floor":
         plotter.camera_position = [(1.5, -6.5, 2.8), (0.0, 0.5, -0.3), (0.0, 0.0, 1.0)]

@@ -184,11 +184,22 @@ def test_bench_and_chart_quick_runs_write_their_outputs(tmp_path):
     }
     assert all(np.isfinite(v) and v > 0 for v in defaults.values())
     points = chart.run(
-        sizes=(32,), scenes=("far",), methods=("spheremap", "cubemap"), window=96, frames=1
+        sizes=(32,),
+        scenes=("far",),
+        methods=("spheremap", "cubemap"),
+        window=96,
+        frames=1,
+        roughnesses=(0.5,),
+        rough_scenes=("far",),
+        rough_sizes=(32,),
     )
     files = chart.write(points, {}, tmp_path)
     data = json.loads(Path(files["chart.json"]).read_text())
-    assert len(data["points"]) == 2 and data["pareto_front"]["far"]
+    assert len(data["points"]) == 4 and data["pareto_front"]["far"]
+    # the roughness axis: its own panel, its points against the glossy truth
+    assert data["pareto_front"]["far, roughness 0.5"]
+    rough = [p for p in data["points"] if p["roughness"] == 0.5]
+    assert len(rough) == 2 and all(np.isfinite(p["psnr"]) for p in rough)
     assert (tmp_path / "chart.png").stat().st_size > 1000
 
 
