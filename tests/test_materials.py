@@ -213,7 +213,7 @@ def test_without_pbr_the_reflectivity_mix_is_as_before():
     assert pvenvmap.ReflectionOptions().reflectivity == 1.0
 
 
-def test_a_rough_flat_reflector_is_blurred_by_auto_and_planar_says_it_cannot():
+def test_a_rough_flat_reflector_is_localized_under_auto_and_planar_warns_from_035():
     pl = pv.Plotter(off_screen=True, window_size=(120, 120))
     pl.add_mesh(pv.Cube(center=(0, 0, 1)), color="red")
     floor = pl.add_mesh(
@@ -225,7 +225,7 @@ def test_a_rough_flat_reflector_is_blurred_by_auto_and_planar_says_it_cannot():
     )
     assert pl.reflections[floor].method.name == "localized"
     assert "rough" in pl.reflections[floor].reason
-    with pytest.warns(pvenvmap.ReflectionAccuracyWarning, match="sharp mirror"):
+    with pytest.warns(pvenvmap.ReflectionAccuracyWarning, match="outside that view"):
         pl.add_mesh(
             pv.Plane(center=(0, 0, -1), i_size=4, j_size=4),
             pbr=True,
@@ -248,3 +248,45 @@ def test_auto_gives_a_rough_reflector_near_objects_the_cube_map(roughness, metho
     pl.close()
     assert chosen == method
     assert again == "localized"
+
+
+def test_a_rough_planar_mirror_blurs_what_is_far_from_it_and_keeps_what_touches_it():
+    """The blur of a flat mirror's view grows with the distance from the mirror to what it
+    reflects (render/planar_blur.py): the base of a post standing on the mirror stays
+    sharp in the reflection, its top (far from the mirror) spreads."""
+
+    def render(roughness):
+        pl = pv.Plotter(off_screen=True, window_size=(200, 200), lighting="none")
+        pl.background_color = "white"
+        pl.add_mesh(
+            pv.Cube(center=(0, 0, 1.5), x_length=0.4, y_length=0.4, z_length=3),
+            color="black",
+            lighting=False,
+        )
+        pl.add_mesh(
+            pv.Plane(i_size=8, j_size=8),
+            pbr=True,
+            metallic=1.0,
+            roughness=roughness,
+            color="white",
+            dynamic_reflection={"method": "planar"},
+        )
+        pl.camera_position = [(0, -9, 4), (0, 0, -1.0), (0, 0, 1)]
+        pl.render()
+        image = pl.screenshot().astype(float).mean(axis=2)
+        pl.close()
+        return image
+
+    sharp, rough = render(0.0), render(0.25)
+    columns = slice(80, 120)
+    # the post itself is the same in both: its reflection begins where they part
+    parted = np.flatnonzero(np.abs(rough[:, columns] - sharp[:, columns]).max(axis=1) > 30)
+    contact = int(parted.min())
+    bottom = int(np.flatnonzero((sharp[:, columns] < 60).any(axis=1)).max())
+    near_row, far_row = contact + 2, bottom - 4
+
+    centre = 100
+    # near the contact the reflection is as dark as the post; far from it the lobe has
+    # spread the post's darkness over a wide stretch of the mirror (measured: 0 -> 193)
+    assert rough[near_row, centre] < 60
+    assert rough[far_row, centre] > sharp[far_row, centre] + 100

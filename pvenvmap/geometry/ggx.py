@@ -215,3 +215,30 @@ def environment_colour(
     k_d = diffuse * (1.0 - fss_ess - fms_ems)
     colour = fss_ess * env + (fms_ems + k_d) * irradiance
     return np.clip(colour, 0.0, None) ** (1.0 / 2.2)
+
+
+def lobe_offsets(roughness: float, count: int = 32, *, limit: float = 3.0) -> np.ndarray:
+    """(count, 3) float: the lobe about +z as image-plane offsets and weights.
+
+    Each row is ``(l_x / l_z, l_y / l_z, weight)`` for one of the split-sum lobe's
+    directions (:func:`lobe_directions`, Hammersley points), the offsets clipped to
+    ``limit`` times their RMS (GGX's long tail would reach across the image).  A flat
+    mirror's view blurs its image by these offsets, scaled to pixels
+    (:mod:`pvenvmap.render.planar_blur`).
+
+    Examples
+    --------
+    >>> from pvenvmap.geometry.ggx import lobe_offsets
+    >>> offsets = lobe_offsets(0.5)
+    >>> offsets.shape, round(float(offsets[:, 2].sum()), 6)
+    ((32, 3), 1.0)
+    """
+    directions, weights = lobe_directions(roughness, count)
+    tangent = directions[:, :2] / directions[:, 2:3]
+    length = np.linalg.norm(tangent, axis=1, keepdims=True)
+    typical = float(np.median(length)) or 1.0
+    tangent *= np.minimum(1.0, limit * typical / np.maximum(length, 1e-12))
+    out = np.zeros((count, 3))
+    out[: len(tangent), :2] = tangent
+    out[: len(tangent), 2] = weights
+    return out

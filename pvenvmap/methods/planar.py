@@ -32,6 +32,7 @@ from ..render.framebuffers import (
     virtual_window,
 )
 from ..render.material import Material
+from ..render.planar_blur import PlanarBlur
 from ..render.surface_shader import ShaderVariant
 from .base import CaptureJob
 from .registry import register
@@ -77,6 +78,12 @@ def mirror_plane(actor: vtkActor) -> tuple[np.ndarray, np.ndarray, float, np.nda
     return center, normal, deviation, np.asarray(surface.points)
 
 
+PLANAR_BLUR_UP_TO = 0.35
+"""Roughness from which ``planar``'s blur of its mirrored view warns: against the glossy truth
+the chart's floor is 17.7 dB at 0.2 (``localized`` 18.1), 9.0 at 0.5 (``localized`` 15.4):
+a wide lobe reaches outside the view."""
+
+
 @register
 class PlanarMethod(ShadedMethod):
     """``method="planar"``: the scene rendered from the mirrored camera; flat meshes only."""
@@ -88,11 +95,14 @@ class PlanarMethod(ShadedMethod):
     flat_only: ClassVar[bool] = True
     exact_for: ClassVar[frozenset[str]] = frozenset({"near"})
     uniforms: ClassVar[tuple[str, ...]] = ("pvenvmapMCToMirror",)
-    shades_material: ClassVar[bool] = False  # its map is no cube atlas (docs/materials.md)
+    # Its map is no cube atlas: no PBR shading, but a rough material blurs the view
+    # (render/planar_blur.py).
+    shades_material: ClassVar[bool] = False
 
     def __init__(self, renderer: vtkRenderer, actor: vtkActor, options: ReflectionOptions) -> None:
         super().__init__(renderer, actor, options)
         self.target = RenderTarget(self.window)
+        self.blur = PlanarBlur(self.window)
         self.view_renderer = vtk.vtkRenderer()
         self.view_renderer.SetRenderWindow(self.window)
         self.view_renderer.SetBackgroundAlpha(1.0)
@@ -163,13 +173,27 @@ class PlanarMethod(ShadedMethod):
         # VTK declares a custom uniform only once it has a value: set it
         # before the first draw compiles the shader.
         self.face_view(np.eye(3), parallel=False, eye_position=np.zeros(3))
-        if Material.of(self.actor).glossy:
+        material = Material.of(self.actor)
+        if material.pbr and material.roughness >= PLANAR_BLUR_UP_TO:
             warnings.warn(
-                "method 'planar' draws a rough PBR material as a sharp mirror (it has no "
-                "cube atlas to blur): method='auto' gives a rough flat reflector 'localized'",
+                "method 'planar' blurs a rough material in its mirrored view, which misses "
+                f"what a lobe as wide as roughness {material.roughness:.2g}'s reaches outside "
+                "that view: method='auto' gives a rough flat reflector 'localized'",
                 ReflectionAccuracyWarning,
                 stacklevel=2,
             )
+
+    @property
+    def map_key(self) -> tuple:
+        material = Material.of(self.actor)
+        return (material.roughness,) if material.glossy else ()
+
+    def _show(self, target: RenderTarget) -> None:
+        """Texture the mirror with ``target``: the view, or its blur by a rough material."""
+        prop = self.actor.GetProperty()
+        if prop.GetTexture(surface_shader.TEXTURE_NAME) is not target.texture:
+            prop.RemoveTexture(surface_shader.TEXTURE_NAME)  # VTK warns on a replacement
+            prop.SetTexture(surface_shader.TEXTURE_NAME, target.texture)
 
     # -- per frame -------------------------------------------------------------------
     def view_key(self, renderer: vtkRenderer, eye_to_world: np.ndarray) -> bytes:
@@ -292,6 +316,11 @@ class PlanarMethod(ShadedMethod):
             for renderer in (sky, ren) if skies else (ren,):
                 renderer.SetViewport(0.0, 0.0, size[0] / virtual[0], size[1] / virtual[1])
                 renderer.Render()
+        material = Material.of(self.actor)
+        if material.glossy:
+            self._show(self.blur.blur(self.target, projection, material.roughness))
+        else:
+            self._show(self.target)
         self.views_done += 1
 
     def finish(self, job: CaptureJob) -> None:
@@ -339,6 +368,7 @@ class PlanarMethod(ShadedMethod):
         self.view_renderer.RemoveAllLights()
         self._props, self._skies = [], []
         self.target.release()
+        self.blur.release()
         super().release()
 
 

@@ -270,12 +270,24 @@ class QuadPass:
         self._program = None
         self._vao = vtk.vtkOpenGLVertexArrayObject()
 
-    def draw(self, destination: RenderTarget, rect, texture, sampler: str, **floats: float) -> None:
+    def draw(
+        self,
+        destination: RenderTarget,
+        rect,
+        texture,
+        sampler: str,
+        *,
+        textures: dict | None = None,
+        arrays: dict | None = None,
+        **floats: float,
+    ) -> None:
         """Draw into ``rect`` (``(x0, y0, width, height)`` px) of ``destination``.
 
-        ``texture`` (a ``vtkTextureObject``) is bound to the uniform ``sampler``;
-        ``floats`` are set as float uniforms.
+        ``texture`` (a ``vtkTextureObject``) is bound to the uniform ``sampler``, and
+        ``textures`` (sampler name to texture object) besides; ``arrays`` (name to a list
+        of floats) are set as float-array uniforms, ``floats`` as float uniforms.
         """
+        textures = {sampler: texture, **(textures or {})}
         state = self._window.GetState()
         cache = self._window.GetShaderCache()
         state.PushFramebufferBindings()
@@ -291,12 +303,16 @@ class QuadPass:
                 state.vtkglDisable(cap)
             destination.bind_for_drawing()
             state.vtkglViewport(*(int(v) for v in rect))
-            texture.Activate()
-            self._program.SetUniformi(sampler, texture.GetTextureUnit())
+            for name, bound in textures.items():
+                bound.Activate()
+                self._program.SetUniformi(name, bound.GetTextureUnit())
             for name, value in floats.items():
                 self._program.SetUniformf(name, float(value))
+            for name, values in (arrays or {}).items():
+                self._program.SetUniform1fv(name, len(values), [float(v) for v in values])
             vtk.vtkOpenGLRenderUtilities.RenderQuad(_QUAD, _QUAD_TCOORDS, self._program, self._vao)
-            texture.Deactivate()
+            for bound in textures.values():
+                bound.Deactivate()
         finally:
             state.Pop()
             state.PopFramebufferBindings()
