@@ -290,3 +290,27 @@ def test_a_rough_planar_mirror_blurs_what_is_far_from_it_and_keeps_what_touches_
     # spread the post's darkness over a wide stretch of the mirror (measured: 0 -> 193)
     assert rough[near_row, centre] < 60
     assert rough[far_row, centre] > sharp[far_row, centre] + 100
+
+
+def test_the_seeds_per_vertex_method_blurs_a_rough_material_too(tmp_path):
+    """``spheremap_vertex`` keeps the seed's texgen (no PBR shading per fragment) but its
+    sphere map is remapped from the GGX-convolved atlas."""
+    sky = np.zeros((128, 256, 3), np.uint8)
+    sky[:64] = 255
+    widths = []
+    for roughness in (0.0, 0.5):
+        pl, path = _plotter(sky, tmp_path)
+        pl.add_mesh(
+            _sphere(),
+            pbr=True,
+            metallic=1.0,
+            roughness=roughness,
+            dynamic_reflection={"method": "spheremap_vertex", "environment": path},
+        )
+        column = pl.screenshot().astype(float).mean(axis=2)[:, SIZE // 2]
+        pl.close()
+        inside = column[
+            int(SIZE / 2 - 0.8 * SIZE / 2 / SCALE) : int(SIZE / 2 + 0.8 * SIZE / 2 / SCALE)
+        ]
+        widths.append(np.count_nonzero((inside > 30) & (inside < 225)))
+    assert widths[1] > widths[0] + 10, widths

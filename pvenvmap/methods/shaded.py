@@ -129,18 +129,25 @@ class ShadedMethod(Method):
             target.clear(background)
 
     @property
+    def blur_material(self) -> Material:
+        """The material whose roughness blurs the map (:attr:`material`, which shades it)."""
+        return self.material
+
+    @property
     def face_size_cap(self) -> int:
-        return self.material.face_size_cap
+        return self.blur_material.face_size_cap
 
     @property
     def map_key(self) -> tuple:
-        return (self.material.roughness,) if self.material.glossy else ()
+        blur = self.blur_material
+        return (blur.roughness,) if blur.glossy else ()
 
     def shown_atlas(self, atlas: RenderTarget, scale: float) -> RenderTarget:
         """The atlas the reflection shows: ``atlas`` itself, or its GGX convolution for a
         rough material; a PBR material's irradiance is made from it too."""
-        if self.material.glossy:
-            atlas = self.glossy.filter(atlas, roughness=self.material.roughness, scale=scale)
+        blur = self.blur_material
+        if blur.glossy:
+            atlas = self.glossy.filter(atlas, roughness=blur.roughness, scale=scale)
         if self.material.pbr:
             self.glossy.irradiance(atlas, scale=scale)
         return atlas

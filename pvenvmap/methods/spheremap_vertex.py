@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, ClassVar
 
 from ..render import surface_shader
+from ..render.material import Material
 from .registry import register
 from .spheremap import SPHEREMAP_LOOKUP, SphereMapMethod
 
@@ -29,7 +30,12 @@ class SphereMapVertexMethod(SphereMapMethod):
     texgen makes them.  Needs point normals (smooth shading)."""
 
     name: ClassVar[str] = "spheremap_vertex"
-    shades_material: ClassVar[bool] = False  # the seed's per-vertex texgen, as it was
+    shades_material: ClassVar[bool] = False  # the seed's per-vertex texgen: no PBR shading
+
+    @property
+    def blur_material(self) -> Material:
+        # a rough material still blurs the atlas the sphere map is remapped from
+        return Material.of(self.actor)
 
     @classmethod
     def lookup(cls, variant: ShaderVariant):

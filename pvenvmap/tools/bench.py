@@ -39,6 +39,7 @@ import numpy as np
 
 from ..diagnostics import quiet_accuracy_warnings
 from .frame_kinds import default_ratios
+from .glossy_bench import glossy_ratios
 from .measure import frame_seconds, new_plotter
 
 if TYPE_CHECKING:
@@ -396,6 +397,8 @@ TARGETS = {
     "default_still_over_plain": 1.10,
     "default_drag_over_plain": 1.3,
     "default_orbit_over_spheremap": 1.5,
+    "glossy_update_over_mirror": 1.3,
+    "glossy_idle_over_mirror": 1.05,
 }
 
 
@@ -434,18 +437,21 @@ def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
         proxies = proxy_ratios(face=64, heavy=400_000, light=20_000, repeats=3)
         start = cold_start(repeats=1)
         defaults = default_ratios(window=(320, 240), rounds=3)
+        glossy = glossy_ratios(window=(320, 240), rounds=3)
     else:
         frames = frame_ratios(window=window)
         mirrors = method_ratios(window=window)
         proxies = proxy_ratios()
         start = cold_start(repeats=15)
         defaults = default_ratios()
+        glossy = glossy_ratios(window=window)
     results = {
         **frames,
         **{k: v for k, v in mirrors.items() if k != "ms"},
         **{k: v for k, v in proxies.items() if k != "ms"},
         **start,
         **defaults,
+        **glossy,
     }
     results["proxy_ms"] = proxies["ms"]
     results["method_ms"] = mirrors["ms"]
@@ -473,6 +479,8 @@ def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
         "default_still_over_plain",
         "default_drag_over_plain",
         "default_orbit_over_spheremap",
+        "glossy_update_over_mirror",
+        "glossy_idle_over_mirror",
     ):
         target = TARGETS.get(name)
         after_other = results["cold"].get(name)

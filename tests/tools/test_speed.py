@@ -183,6 +183,9 @@ def test_bench_and_chart_quick_runs_write_their_outputs(tmp_path):
         "default_orbit_over_spheremap",
     }
     assert all(np.isfinite(v) and v > 0 for v in defaults.values())
+    glossy = bench.glossy_ratios(window=(160, 120), rounds=2)
+    assert set(glossy) == {"glossy_update_over_mirror", "glossy_idle_over_mirror"}
+    assert all(np.isfinite(v) and v > 0 for v in glossy.values())
     points = chart.run(
         sizes=(32,),
         scenes=("far",),
