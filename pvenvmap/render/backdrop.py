@@ -27,7 +27,6 @@ from __future__ import annotations
 import os
 from typing import TYPE_CHECKING, NamedTuple
 
-import imageio.v3 as imageio
 import numpy as np
 import pyvista as pv
 
@@ -257,6 +256,8 @@ def load_environment(value):
         functions do; VTK's readers would print errors first).
     """
     if isinstance(value, (str, os.PathLike)) and str(value) not in ("auto", "scene", "studio"):
+        import imageio.v3 as imageio  # here: most scripts never name an image file
+
         path = os.fspath(value)
         if not os.path.isfile(path):
             raise FileNotFoundError(f"environment image file {path!r} does not exist")
