@@ -4,7 +4,9 @@ For each scene in :data:`pvenvmap.tools.scenes.CHART_SCENES`, each method and ea
 face size, :func:`pvenvmap.tools.measure.measure` times update frames
 (``update="always"``, so every frame recaptures: the cost of a live
 reflection) and measures the error against the ray-traced true mirror.  The
-roughness axis repeats it with the reflectors a white PBR metal of roughness 0.2 and 0.5,
+default's interactive frames (a mouse drag: :mod:`pvenvmap.interaction`) are points of
+their own, ``auto (interactive)``, on the same axes.  The roughness axis repeats it with the
+reflectors a white PBR metal of roughness 0.2 and 0.5,
 against the glossy truth (:mod:`pvenvmap.truth.glossy`), in panels of their own.  The
 result is a PNG with one panel per scene and the Pareto front marked, a CSV
 and a JSON of every point, and the angular-error table of the targets.
@@ -78,8 +80,11 @@ def run(
     roughnesses=ROUGHNESSES,
     rough_scenes=ROUGH_SCENES,
     rough_sizes=ROUGH_SIZES,
+    interactive: bool = True,
 ):
-    """Measure every point: the mirrors, then the roughness axis.
+    """Measure every point: the mirrors, the default's interactive frames (``"auto
+    (interactive)"``: what a mouse drag draws, :func:`pvenvmap.tools.measure.measure`),
+    then the roughness axis.
 
     Returns
     -------
@@ -88,14 +93,16 @@ def run(
     """
     window = window or max(sizes)
     jobs = [
-        (scene, method, size, 0.0)
+        (scene, method, size, 0.0, False)
         for scene in scenes
         for method in methods
         if _applies(method, scene)
         for size in sizes
     ]
+    if interactive and "auto" in methods:
+        jobs += [(scene, "auto", size, 0.0, True) for scene in scenes for size in sizes]
     jobs += [
-        (scene, method, size, roughness)
+        (scene, method, size, roughness, False)
         for roughness in roughnesses
         for scene in rough_scenes
         for method in methods
@@ -106,7 +113,7 @@ def run(
 
     progress = tqdm(total=len(jobs), unit="point", file=sys.stderr)
     out = []
-    for scene, method, size, roughness in jobs:
+    for scene, method, size, roughness, dragged in jobs:
         out.append(
             measure.measure(
                 lambda pl, opts, scene=scene, r=roughness: add_chart_scene(
@@ -118,6 +125,7 @@ def run(
                 window=window,
                 frames=frames,
                 roughness=roughness,
+                interactive=dragged,
             )
         )
         progress.set_postfix_str(f"{panel(scene, roughness)} {method} {size}px")
@@ -186,6 +194,8 @@ def plot(points: ArrayLike, path: str | Path) -> None:
                     continue
                 xs, ys = zip(*(xy(p) for p in pts), strict=True)
                 style = {"color": "k", "lw": 2.0} if method == "auto" else {}
+                if method.endswith("(interactive)"):
+                    style = {"color": "k", "lw": 1.0, "ls": ":"}
                 ax.plot(xs, ys, marker=markers[method], label=method, **style)
                 for p, x, y in zip(pts, xs, ys, strict=True):
                     ax.annotate(str(p.resolution), (x, y), fontsize=6)

@@ -102,6 +102,10 @@ def error_against_truth(
     return metrics.summarize(image[mask], truth.image[mask], angles), truth
 
 
+DRAG_RATE = 15.0
+"""The ``DesiredUpdateRate`` a mouse drag sets (VTK's interactor default)."""
+
+
 @quiet_accuracy_warnings()
 def measure(
     add_scene,
@@ -112,6 +116,7 @@ def measure(
     window: int,
     frames: int = 5,
     roughness: float = 0.0,
+    interactive: bool = False,
 ) -> Measurement:
     """Frame time and error of one method at one face size on one scene.
 
@@ -134,8 +139,15 @@ def measure(
     roughness : float, default: 0.0
         Recorded with the point: the reflectors' PBR roughness ``add_scene`` gave them
         (the truth follows their material).
+    interactive : bool, default: False
+        Frames of a mouse drag instead (:mod:`pvenvmap.interaction`): the window's
+        ``DesiredUpdateRate`` at 15, the camera turning half a degree a frame in both
+        plotters, ``update="auto"``; the error is the last interactive frame's, against the
+        truth at its camera.  The point's method is ``"<method> (interactive)"``.
     """
     options = {"method": method, "resolution": resolution, "update": "always"}
+    if interactive:
+        options = {"method": method, "resolution": resolution}
     live, plain = new_plotter(window), new_plotter(window)
     try:
         add_scene(live, options)
@@ -143,7 +155,12 @@ def measure(
         live.screenshot()  # first frames: shaders, buffers
         plain.screenshot()
         live_samples, plain_samples = [], []
+        if interactive:
+            live.render_window.SetDesiredUpdateRate(DRAG_RATE)
         for _ in range(frames):
+            if interactive:
+                for pl in (live, plain):
+                    pl.camera.Azimuth(0.5)
             live_samples.append(timed_frames(live, 1))
             plain_samples.append(timed_frames(plain, 1))
         image = live.screenshot() / 255.0
@@ -154,7 +171,7 @@ def measure(
         plain.close()
     return Measurement(
         scene=scene,
-        method=method,
+        method=f"{method} (interactive)" if interactive else method,
         resolution=resolution,
         frame_ms=float(np.median(live_samples)),
         plain_ms=float(np.median(plain_samples)),

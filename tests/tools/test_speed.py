@@ -189,7 +189,7 @@ def test_bench_and_chart_quick_runs_write_their_outputs(tmp_path):
     points = chart.run(
         sizes=(32,),
         scenes=("far",),
-        methods=("spheremap", "cubemap"),
+        methods=("spheremap", "cubemap", "auto"),
         window=96,
         frames=1,
         roughnesses=(0.5,),
@@ -198,11 +198,14 @@ def test_bench_and_chart_quick_runs_write_their_outputs(tmp_path):
     )
     files = chart.write(points, {}, tmp_path)
     data = json.loads(Path(files["chart.json"]).read_text())
-    assert len(data["points"]) == 4 and data["pareto_front"]["far"]
+    # 3 mirrors, the default's interactive frame, 3 rough points
+    assert len(data["points"]) == 7 and data["pareto_front"]["far"]
+    dragged = [p for p in data["points"] if p["method"] == "auto (interactive)"]
+    assert len(dragged) == 1 and np.isfinite(dragged[0]["psnr"])
     # the roughness axis: its own panel, its points against the glossy truth
     assert data["pareto_front"]["far, roughness 0.5"]
     rough = [p for p in data["points"] if p["roughness"] == 0.5]
-    assert len(rough) == 2 and all(np.isfinite(p["psnr"]) for p in rough)
+    assert len(rough) == 3 and all(np.isfinite(p["psnr"]) for p in rough)
     assert (tmp_path / "chart.png").stat().st_size > 1000
 
 
