@@ -314,3 +314,20 @@ def test_the_seeds_per_vertex_method_blurs_a_rough_material_too(tmp_path):
         ]
         widths.append(np.count_nonzero((inside > 30) & (inside < 225)))
     assert widths[1] > widths[0] + 10, widths
+
+
+def test_turning_pbr_on_at_run_time_recaptures_for_the_irradiance():
+    pl = pv.Plotter(off_screen=True, window_size=(120, 120))
+    pl.add_mesh(pv.Cube(center=(3, 0, 0)), color="red")
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
+    reflection = pl.reflections[actor]
+    pl.screenshot()
+    before = reflection.captures
+    actor.prop.interpolation = "pbr"
+    actor.prop.metallic = 0.0
+    pl.render()
+    variant, captures = reflection.method.variant, reflection.captures
+    irradiance = reflection.method.glossy.irradiance_target.size
+    pl.close()
+    assert variant.pbr and captures == before + 1
+    assert irradiance == (24, 16)  # made by the capture, not the 1-px placeholder

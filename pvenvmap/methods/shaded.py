@@ -139,8 +139,10 @@ class ShadedMethod(Method):
 
     @property
     def map_key(self) -> tuple:
+        # PBR on or off changes what a capture makes (the irradiance), a rough material
+        # the blur
         blur = self.blur_material
-        return (blur.roughness,) if blur.glossy else ()
+        return (blur.pbr, blur.roughness if blur.glossy else 0.0)
 
     def shown_atlas(self, atlas: RenderTarget, scale: float) -> RenderTarget:
         """The atlas the reflection shows: ``atlas`` itself, or its GGX convolution for a
