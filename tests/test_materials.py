@@ -331,3 +331,27 @@ def test_turning_pbr_on_at_run_time_recaptures_for_the_irradiance():
     pl.close()
     assert variant.pbr and captures == before + 1
     assert irradiance == (24, 16)  # made by the capture, not the 1-px placeholder
+
+
+def test_a_colour_mapped_metal_is_tinted_by_its_scalars_as_vtks_pbr_tints_it(tmp_path):
+    """The albedo is VTK's own diffuse colour: the scalars' colours on a metal tint its
+    reflection (the upper half red, the lower blue), in a white environment."""
+    white = np.full((64, 128, 3), 255, np.uint8)
+    pl, path = _plotter(white, tmp_path)
+    sphere = _sphere()
+    sphere["up"] = (sphere.points[:, 2] > 0).astype(float)
+    pl.add_mesh(
+        sphere,
+        scalars="up",
+        cmap=["blue", "red"],
+        show_scalar_bar=False,
+        pbr=True,
+        metallic=1.0,
+        roughness=0.0,
+        dynamic_reflection={"method": "cubemap", "environment": path},
+    )
+    image = pl.screenshot().astype(int)
+    pl.close()
+    top, bottom = image[SIZE // 2 - 30, SIZE // 2], image[SIZE // 2 + 30, SIZE // 2]
+    assert top[0] > 150 and top[2] < 60, top
+    assert bottom[2] > 150 and bottom[0] < 60, bottom

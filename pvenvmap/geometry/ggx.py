@@ -173,7 +173,8 @@ def environment_colour(
     n_dot_v: ArrayLike,
 ) -> np.ndarray:
     """A PBR surface's colour lit by its environment alone, as the shader computes it
-    (VTK's multi-scatter split sum, in linear colour; inputs and output display-encoded).
+    (VTK's multi-scatter split sum, in linear colour; ``env``, ``irradiance`` and the
+    output display-encoded, ``base`` linear as VTK takes a property's colour).
 
     Parameters
     ----------
@@ -199,7 +200,7 @@ def environment_colour(
     """
     env = np.asarray(env, dtype=float) ** 2.2
     irradiance = np.asarray(irradiance, dtype=float) ** 2.2
-    albedo = np.asarray(base, dtype=float) ** 2.2
+    albedo = np.asarray(base, dtype=float)
     n_dot_v = np.clip(np.asarray(n_dot_v, dtype=float), 1e-5, 1.0)[:, None]
     f0 = DIELECTRIC_F0 + (albedo - DIELECTRIC_F0) * metallic
     f90 = np.clip(f0 @ np.full(3, 50.0 * 0.33), 0.0, 1.0)

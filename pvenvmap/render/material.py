@@ -13,8 +13,9 @@ live map in place of VTK's image-based-lighting textures:
 - the scene's lights add GGX highlights and Lambert diffuse, as VTK's light loop does, the
   highlight at least :data:`~pvenvmap.geometry.ggx.MIN_HIGHLIGHT_ROUGHNESS` rough so a
   perfect mirror still shows a light;
-- in linear colour: the base colour and the map decoded with ``c ** 2.2``, the result
-  written with ``c ** (1 / 2.2)``, as VTK's PBR does.
+- in linear colour: the map decoded with ``c ** 2.2``, the result written with
+  ``c ** (1 / 2.2)``, and the albedo VTK's own ``diffuseColor`` (the property's colour taken
+  as linear, scalars and colour textures decoded), as VTK's PBR does.
 
 A reflector not drawn as PBR keeps the ``reflectivity`` mix (:mod:`surface_shader`).
 """
@@ -57,7 +58,8 @@ class Material:
         Drawn with VTK's PBR model.
     metallic, roughness : float
     base : (3,) float
-        The base colour (0 to 1, display-encoded, as the property holds it).
+        The property's colour (VTK's PBR takes it as linear; the shader reads VTK's own
+        ``diffuseColor``, which also holds a reflector's scalars).
     """
 
     pbr: bool = False
@@ -89,9 +91,8 @@ class Material:
         return ggx.face_size_for(self.roughness) if self.glossy else 1 << 30
 
 
-# VTK declares the custom uniforms (set_uniforms) itself: pvenvmapBase (vec3),
-# pvenvmapMetallic, pvenvmapRoughness (float), pvenvmapLightCount (int), pvenvmapLights
-# (float[MAX_LIGHTS * 8]).
+# VTK declares the custom uniforms (set_uniforms) itself: pvenvmapMetallic,
+# pvenvmapRoughness (float), pvenvmapLightCount (int), pvenvmapLights (float[MAX_LIGHTS * 8]).
 PBR_DECLARATIONS = f"""
 vec2 pvenvmapEnvBRDF(float roughness, float NdV)
 {{
@@ -103,11 +104,10 @@ vec2 pvenvmapEnvBRDF(float roughness, float NdV)
   float a004 = min(q.x * q.x, exp2(-9.28 * NdV)) * q.x + q.y;
   return vec2(a004 * -1.04 + q.z, a004 * 1.04 + q.w);
 }}
-vec3 pvenvmapPBR(vec3 env, vec3 irradiance, vec3 N, vec3 V, vec3 P)
+vec3 pvenvmapPBR(vec3 env, vec3 irradiance, vec3 N, vec3 V, vec3 P, vec3 albedo)
 {{
   // VTK's PBR (vtkOpenGLPolyDataMapper, vtkPBRFunctions.glsl), in linear colour
   const float PI = 3.14159265359;
-  vec3 albedo = pow(pvenvmapBase, vec3(2.2));
   env = pow(env, vec3(2.2));
   irradiance = pow(irradiance, vec3(2.2));
   float metallic = pvenvmapMetallic;
@@ -161,13 +161,14 @@ def pbr_shade(env_expression: str, irradiance_expression: str) -> str:
   vec3 pvenvmapNormalMap = pvenvmapEyeToMap * normalize(normalVCVSOutput);
   vec3 pvenvmapViewMap = -(pvenvmapEyeToMap * pvenvmapView);
   vec3 pvenvmapPointMap = pvenvmapEyeToMap * vertexVC.xyz;
+  // VTK's own diffuseColor is the albedo, as in its PBR code: the property's colour as it
+  // is (VTK takes it as linear), scalars and colour textures decoded with c ** 2.2
   gl_FragData[0] = vec4(pvenvmapPBR(pvenvmapEnv, {irradiance_expression}, pvenvmapNormalMap,
-                                    pvenvmapViewMap, pvenvmapPointMap), opacity);
+                                    pvenvmapViewMap, pvenvmapPointMap, diffuseColor), opacity);
 """
 
 
 UNIFORMS = (
-    "pvenvmapBase",
     "pvenvmapMetallic",
     "pvenvmapRoughness",
     "pvenvmapLightCount",
@@ -218,7 +219,6 @@ def light_floats(
 def set_uniforms(actor: vtkActor, material: Material, count: int, values: list[float]) -> None:
     """Set the material's and the lights' uniforms on the fragment shader."""
     uniforms = actor.GetShaderProperty().GetFragmentCustomUniforms()
-    uniforms.SetUniform3f("pvenvmapBase", list(material.base))
     uniforms.SetUniformf("pvenvmapMetallic", material.metallic)
     uniforms.SetUniformf("pvenvmapRoughness", material.roughness)
     uniforms.SetUniformi("pvenvmapLightCount", int(count))

@@ -314,7 +314,8 @@ def _actor_mesh(actor: vtkActor, reflector: bool) -> SceneMesh:
     )
     if reflector and prop.GetInterpolation() == 3:  # VTK_PBR: the material shapes it
         mesh.roughness = float(prop.GetRoughness())
-        mesh.f0 = ggx.base_f0(np.asarray(prop.GetColor(), float) ** 2.2, prop.GetMetallic())
+        # VTK's PBR takes a property's colour as linear
+        mesh.f0 = ggx.base_f0(np.asarray(prop.GetColor(), float), prop.GetMetallic())
     if mapper.GetScalarVisibility():
         colors = mapper.MapScalars(1.0)
         coordinates = mapper.GetColorCoordinates()
