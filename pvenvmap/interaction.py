@@ -7,8 +7,9 @@ draws interactive frames cheaply and a full "still render" after; so does pvenvm
 (docs/performance.md, "Interactive frames"):
 
 - a map whose only change is the camera's own lights (PyVista's default light kit follows
-  the camera, so an orbit changes the environment's shading) is not recaptured while the
-  interaction lasts, and its face size is kept;
+  the camera, so an orbit changes the environment's shading), its turning backdrop, or, for
+  the seed's sphere map, the camera's orientation (the lookup turns the old map to the
+  camera) is not recaptured while the interaction lasts, and its face size is kept;
 - ``localized`` draws the plain cube-map lookup of that map instead of its search.
 
 The first still frame after the interaction recaptures what changed and searches again: it

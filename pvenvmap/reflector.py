@@ -276,15 +276,21 @@ class DynamicReflection:
             )
             for light in lights
         )
-        if self._interactive and self._key is not None:
-            # While a drag lasts the camera's own lights move with it: the map they lit
-            # is kept until the still frame (pvenvmap.interaction).
-            light_key = self._key[1]
         view = self.method.view_key(self.renderer, eye_to_world)
+        backdrop = self._backdrop_key
+        if self._interactive and self._key is not None:
+            # While a drag lasts the camera's own lights move with it, a gradient or image
+            # backdrop turns with it, and a view-dependent map that can be looked up from
+            # a turned camera (the seed's sphere map, rotated by pvenvmapEyeToMap) faces
+            # away from it: what they made is kept until the still frame
+            # (pvenvmap.interaction).
+            light_key, backdrop = self._key[1], self._key[2]
+            if self.method.kept_while_turning:
+                view = self._key[5]
         return (
             scene,
             light_key,
-            self._backdrop_key,
+            backdrop,
             self.method.map_key,
             tuple(np.round(self.centroid(), 12)),
             view,

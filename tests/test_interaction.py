@@ -62,3 +62,52 @@ def test_a_script_at_the_still_rate_always_draws_full_quality():
         pl.render()
         assert reflection.method.program == "search"
     pl.close()
+
+
+def test_the_seeds_sphere_map_is_kept_while_the_camera_turns_and_recaptured_at_rest():
+    """A view-dependent sphere map recaptured on every frame of a drag (1.5 plain frames);
+    its lookup turns the old map to the camera (pvenvmapEyeToMap) until the still frame."""
+    pl = pv.Plotter(off_screen=True, window_size=SIZE)
+    pl.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
+    mirror = pl.add_mesh(pv.Sphere(), dynamic_reflection={"method": "spheremap"})
+    reflection = pl.reflections[mirror]
+    pl.camera_position = CAMERA
+    pl.screenshot()
+    captures = reflection.captures
+    pl.render_window.SetDesiredUpdateRate(15.0)
+    for _ in range(4):
+        pl.camera.azimuth += 6.0
+        pl.render()
+    kept = reflection.captures
+    pl.render_window.SetDesiredUpdateRate(0.0001)
+    pl.render()
+    still = pl.screenshot().astype(int)
+    camera = pl.camera_position
+    at_rest = reflection.captures
+    pl.close()
+    assert kept == captures and at_rest == captures + 1
+    fresh = pv.Plotter(off_screen=True, window_size=SIZE)
+    fresh.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
+    fresh.add_mesh(pv.Sphere(), dynamic_reflection={"method": "spheremap"})
+    fresh.camera_position = camera
+    expected = fresh.screenshot().astype(int)
+    fresh.close()
+    np.testing.assert_array_equal(still, expected)
+
+
+def test_a_flat_mirror_follows_the_camera_during_a_drag_too():
+    """planar's map is the mirrored camera's own view: kept, it would show the old view."""
+    pl = pv.Plotter(off_screen=True, window_size=SIZE)
+    pl.add_mesh(pv.Cube(center=(0, 0, 1)), color="red")
+    floor = pl.add_mesh(pv.Plane(i_size=6, j_size=6), dynamic_reflection={"method": "planar"})
+    reflection = pl.reflections[floor]
+    pl.camera_position = CAMERA
+    pl.screenshot()
+    captures = reflection.captures
+    pl.render_window.SetDesiredUpdateRate(15.0)
+    for _ in range(3):
+        pl.camera.azimuth += 6.0
+        pl.render()
+    dragged = reflection.captures
+    pl.close()
+    assert dragged == captures + 3

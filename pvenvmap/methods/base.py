@@ -97,6 +97,11 @@ class Method:
     view_dependent: ClassVar[bool] = False
     """Whether the map must be recaptured when the camera turns."""
 
+    kept_while_turning: ClassVar[bool] = True
+    """Whether the map stays usable, if less exact, while the camera turns: a view-dependent
+    map captured for one camera and looked up from another through the map-frame rotation.
+    Interactive frames then keep it until the still frame (:mod:`pvenvmap.interaction`)."""
+
     live: ClassVar[bool] = True
     """``False`` for a method captured once and then only on request."""
 

@@ -91,6 +91,7 @@ class PlanarMethod(ShadedMethod):
     name: ClassVar[str] = "planar"
     view_dependent: ClassVar[bool] = True
     views: ClassVar[int] = 1
+    kept_while_turning: ClassVar[bool] = False  # its view is the camera's own
     parallax: ClassVar[bool] = True
     flat_only: ClassVar[bool] = True
     exact_for: ClassVar[frozenset[str]] = frozenset({"near"})
