@@ -103,13 +103,20 @@ def texture_colour(
     srgb : bool, default: True
     """
     gamma = 1.0 / 2.2 if as_pbr and not srgb else 1.0
+    # The images are read when the function is called: a source is chosen every frame,
+    # its skybox made only when its key changes (a large texture takes tens of ms).
     if texture.GetCubeMap():
-        # One face per input port, each as VTK uploads it (PyVista flips them for GL).
-        faces = [_image_rgb(texture.GetInputDataObject(i, 0)) ** gamma for i in range(6)]
         to_map = np.diag([1.0, 1.0, -1.0]) @ rotation
-        return lambda d: environment.sample_cube_faces(faces, np.asarray(d) @ to_map.T)
-    image = _image_rgb(texture.GetInput()) ** gamma
-    return lambda d: environment.sample_lat_long(image, d, rotation)
+
+        def cube_colour(d):
+            # One face per input port, each as VTK uploads it (PyVista flips them for GL).
+            faces = [_image_rgb(texture.GetInputDataObject(i, 0)) ** gamma for i in range(6)]
+            return environment.sample_cube_faces(faces, np.asarray(d) @ to_map.T)
+
+        return cube_colour
+    return lambda d: environment.sample_lat_long(
+        _image_rgb(texture.GetInput()) ** gamma, d, rotation
+    )
 
 
 def _texture_key(texture: vtkTexture) -> tuple:
@@ -141,13 +148,14 @@ def background_image(renderer: vtkRenderer):
     return None
 
 
-def panorama_colour(image_rgb: np.ndarray, frame: np.ndarray):
-    """Direction to colour of an image wrapped round the camera as an equirectangular
-    panorama: its centre along the direction of projection, its top edge straight up."""
+def panorama_colour(image, frame: np.ndarray):
+    """Direction to colour of an image (``vtkImageData``, read when called) wrapped round
+    the camera as an equirectangular panorama: its centre along the direction of
+    projection, its top edge straight up."""
     right, up, back = frame
     # A lat-long frame whose longitude 0 is straight ahead and whose pole is the view-up.
     rotation = np.array([-back, up, right])
-    return lambda d: environment.sample_lat_long(image_rgb, d, rotation)
+    return lambda d: environment.sample_lat_long(_image_rgb(image), d, rotation)
 
 
 def _nearest_axis(vector: np.ndarray) -> np.ndarray:
@@ -223,7 +231,7 @@ def choose_source(
     if image is not None:
         frame = camera_frame(renderer)
         key = ("image", image.__this__, image.GetMTime(), tuple(np.round(frame, 9).ravel()))
-        return Source("the background image", key, panorama_colour(_image_rgb(image), frame))
+        return Source("the background image", key, panorama_colour(image, frame))
     if renderer.GetGradientBackground():
         bottom, top = renderer.GetBackground(), renderer.GetBackground2()
         up = camera_up(renderer)
