@@ -2,6 +2,9 @@
 
 The captures draw everything that is not an object (an environment texture, an image,
 the built-in studio, a gradient) as one latitude-longitude texture on a ``vtkSkybox``
+in its ``Sphere`` projection, whose shader reads the texture at
+``u = atan2(v.z, v.x) / (2 pi) + 1/2``, ``t = atan2(v.y, |(v.x, v.z)|) / pi + 1/2`` for
+the direction ``v = R d`` (``R``: the renderer's environment rotation)
 (:mod:`pvenvmap.render.backdrop`).  This module makes that texture from a function of
 direction, and gives the functions:
 
@@ -18,8 +21,6 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import numpy as np
-
-from .gradient_sky import lat_long_directions
 
 if TYPE_CHECKING:
     from collections.abc import Callable, Sequence
@@ -175,6 +176,29 @@ def studio_colour(directions: ArrayLike, up: ArrayLike, front: ArrayLike) -> np.
         weight = np.clip((half_size - angle) / (half_size / 3.0) + 0.5, 0.0, 1.0)
         grey = np.maximum(grey, wall + weight * (radiance - wall))
     return np.repeat(grey[:, None], 3, axis=1)
+
+
+def lat_long_directions(width: int, height: int, rotation: ArrayLike) -> np.ndarray:
+    """World direction at the centre of each texel of the skybox's latitude-longitude texture.
+
+    Parameters
+    ----------
+    width, height : int
+    rotation : (3, 3) float
+        The renderer's environment rotation ``R`` (world to the skybox's frame).
+
+    Returns
+    -------
+    (height, width, 3) float
+        Row 0 is ``t`` near 0 (straight down in the skybox's frame).
+    """
+    u = (np.arange(width) + 0.5) / width
+    t = (np.arange(height) + 0.5) / height
+    longitude = (u - 0.5) * 2.0 * np.pi
+    latitude = (t - 0.5) * np.pi
+    lon, lat = np.meshgrid(longitude, latitude)
+    v = np.stack([np.cos(lat) * np.cos(lon), np.sin(lat), np.cos(lat) * np.sin(lon)], axis=-1)
+    return v @ np.asarray(rotation, dtype=float)  # R^T v: R is orthonormal
 
 
 def lat_long_image(

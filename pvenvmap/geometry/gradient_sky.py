@@ -6,10 +6,8 @@ sky dome in the main camera's frame, the top colour straight up (the camera's vi
 the bottom colour straight down, their mean on the camera's horizon:
 ``colour(d) = bottom + (top - bottom) * (1 + d . up) / 2``.
 
-The captures draw it as a ``vtkSkybox`` in its ``Sphere`` projection, whose shader
-reads a latitude-longitude texture at
-``u = atan2(v.z, v.x) / (2 pi) + 1/2``, ``t = atan2(v.y, |(v.x, v.z)|) / pi + 1/2`` for
-the direction ``v = R d`` (``R``: the renderer's environment rotation).
+The captures draw it, as every backdrop, as a latitude-longitude texture on a
+``vtkSkybox`` (:func:`pvenvmap.geometry.environment.lat_long_image`).
 """
 
 from __future__ import annotations
@@ -50,47 +48,3 @@ def sky_colour(directions: ArrayLike, bottom: ArrayLike, top: ArrayLike, up: Arr
     f = 0.5 * (1.0 + np.clip(d @ np.asarray(up, dtype=float), -1.0, 1.0))
     bottom, top = np.asarray(bottom, dtype=float), np.asarray(top, dtype=float)
     return bottom + f[:, None] * (top - bottom)
-
-
-def lat_long_directions(width: int, height: int, rotation: ArrayLike) -> np.ndarray:
-    """World direction at the centre of each texel of the skybox's latitude-longitude texture.
-
-    Parameters
-    ----------
-    width, height : int
-    rotation : (3, 3) float
-        The renderer's environment rotation ``R`` (world to the skybox's frame).
-
-    Returns
-    -------
-    (height, width, 3) float
-        Row 0 is ``t`` near 0 (straight down in the skybox's frame).
-    """
-    u = (np.arange(width) + 0.5) / width
-    t = (np.arange(height) + 0.5) / height
-    longitude = (u - 0.5) * 2.0 * np.pi
-    latitude = (t - 0.5) * np.pi
-    lon, lat = np.meshgrid(longitude, latitude)
-    v = np.stack([np.cos(lat) * np.cos(lon), np.sin(lat), np.cos(lat) * np.sin(lon)], axis=-1)
-    return v @ np.asarray(rotation, dtype=float)  # R^T v: R is orthonormal
-
-
-def lat_long_texture(
-    bottom: ArrayLike,
-    top: ArrayLike,
-    up: ArrayLike,
-    rotation: ArrayLike,
-    *,
-    width: int = 128,
-    height: int = 64,
-) -> np.ndarray:
-    """The dome as the skybox's latitude-longitude texture.
-
-    Returns
-    -------
-    (height, width, 3) uint8
-        Row 0 is ``t = 0``, as ``vtkImageData`` stores it.
-    """
-    directions = lat_long_directions(width, height, rotation).reshape(-1, 3)
-    rgb = sky_colour(directions, bottom, top, up).reshape(height, width, 3)
-    return np.clip(np.round(rgb * 255.0), 0, 255).astype(np.uint8)
