@@ -160,17 +160,10 @@ class CubeMapMethod(ShadedMethod, CubeFacesMethod):
     def finish(self, job: CaptureJob) -> None:
         atlas = self.capture.atlas
         self.map_target.ensure_size(*atlas.size)
-        if self.material.glossy:  # convolved straight into the map shown
-            self.glossy.filter(
-                atlas,
-                roughness=self.material.roughness,
-                scale=self.capture.scale,
-                destination=self.map_target,
-            )
-        else:
+        if not self.material.glossy:  # else convolved straight into the map shown
             self._copier.copy(atlas, self.map_target, (0, 0, *atlas.size))
-        if self.material.pbr:
-            self.glossy.irradiance(self.map_target, scale=self.capture.scale)
+            atlas = self.map_target
+        self.shown_atlas(atlas, self.capture.scale, destination=self.map_target)
 
     def release(self) -> None:
         super().release()

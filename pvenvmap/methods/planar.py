@@ -31,7 +31,6 @@ from ..render.framebuffers import (
     saved_framebuffers,
     virtual_window,
 )
-from ..render.material import Material
 from ..render.planar_blur import PlanarBlur
 from ..render.surface_shader import ShaderVariant
 from .base import CaptureJob
@@ -174,7 +173,7 @@ class PlanarMethod(ShadedMethod):
         # VTK declares a custom uniform only once it has a value: set it
         # before the first draw compiles the shader.
         self.face_view(np.eye(3), parallel=False, eye_position=np.zeros(3))
-        material = Material.of(self.actor)
+        material = self.material
         if material.pbr and material.roughness >= PLANAR_BLUR_UP_TO:
             warnings.warn(
                 "method 'planar' blurs a rough material in its mirrored view, which misses "
@@ -183,11 +182,6 @@ class PlanarMethod(ShadedMethod):
                 ReflectionAccuracyWarning,
                 stacklevel=2,
             )
-
-    @property
-    def map_key(self) -> tuple:
-        material = Material.of(self.actor)
-        return (material.roughness,) if material.glossy else ()
 
     def _show(self, target: RenderTarget) -> None:
         """Texture the mirror with ``target``: the view, or its blur by a rough material."""
@@ -317,9 +311,8 @@ class PlanarMethod(ShadedMethod):
             for renderer in (sky, ren) if skies else (ren,):
                 renderer.SetViewport(0.0, 0.0, size[0] / virtual[0], size[1] / virtual[1])
                 renderer.Render()
-        material = Material.of(self.actor)
-        if material.glossy:
-            self._show(self.blur.blur(self.target, projection, material.roughness))
+        if self.material.glossy:
+            self._show(self.blur.blur(self.target, projection, self.material.roughness))
         else:
             self._show(self.target)
         self.views_done += 1

@@ -36,13 +36,14 @@ class ShadedMethod(Method):
 
     shades_material: ClassVar[bool] = True
     """Whether a PBR reflector's material shades the reflection (:mod:`pvenvmap.render.material`):
-    the methods whose map is a cube atlas (its GGX convolution and irradiance)."""
+    Fresnel, irradiance, highlights.  Every method blurs its map by a rough material's
+    roughness (:meth:`shown_atlas`, or its own blur)."""
 
     def __init__(self, renderer: vtkRenderer, actor: vtkActor, options: ReflectionOptions) -> None:
         super().__init__(renderer, actor, options)
         self._code: list | None = None
         self._variant: ShaderVariant | None = None
-        self.material = Material.of(actor) if self.shades_material else Material()
+        self.material = Material.of(actor)  # the actor's now (update_shading)
         self.glossy = GlossyFilter(self.window)
 
     @classmethod
@@ -104,8 +105,7 @@ class ShadedMethod(Method):
         material.set_uniforms(self.actor, self.material, count, values)
 
     def update_shading(self, data: vtkDataSet) -> None:
-        if self.shades_material:
-            self.material = Material.of(self.actor)
+        self.material = Material.of(self.actor)
         variant = self.variant_for(self.actor, data, self.options)
         if variant != self._variant:
             code = self._code_for(variant)  # raises before the old code is removed
@@ -129,28 +129,27 @@ class ShadedMethod(Method):
             target.clear(background)
 
     @property
-    def blur_material(self) -> Material:
-        """The material whose roughness blurs the map (:attr:`material`, which shades it)."""
-        return self.material
-
-    @property
     def face_size_cap(self) -> int:
-        return self.blur_material.face_size_cap
+        return self.material.face_size_cap
 
     @property
     def map_key(self) -> tuple:
         # PBR on or off changes what a capture makes (the irradiance), a rough material
         # the blur
-        blur = self.blur_material
-        return (blur.pbr, blur.roughness if blur.glossy else 0.0)
+        material = self.material
+        return (material.pbr, material.roughness if material.glossy else 0.0)
 
-    def shown_atlas(self, atlas: RenderTarget, scale: float) -> RenderTarget:
+    def shown_atlas(
+        self, atlas: RenderTarget, scale: float, *, destination: RenderTarget | None = None
+    ) -> RenderTarget:
         """The atlas the reflection shows: ``atlas`` itself, or its GGX convolution for a
-        rough material; a PBR material's irradiance is made from it too."""
-        blur = self.blur_material
-        if blur.glossy:
-            atlas = self.glossy.filter(atlas, roughness=blur.roughness, scale=scale)
-        if self.material.pbr:
+        rough material (into ``destination``, default the filter's own target); the
+        irradiance the PBR shading samples is made from it too."""
+        if self.material.glossy:
+            atlas = self.glossy.filter(
+                atlas, roughness=self.material.roughness, scale=scale, destination=destination
+            )
+        if self._variant is not None and self._variant.pbr:
             self.glossy.irradiance(atlas, scale=scale)
         return atlas
 

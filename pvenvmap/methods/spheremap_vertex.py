@@ -5,7 +5,6 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, ClassVar
 
 from ..render import surface_shader
-from ..render.material import Material
 from .registry import register
 from .spheremap import SPHEREMAP_LOOKUP, SphereMapMethod
 
@@ -30,12 +29,9 @@ class SphereMapVertexMethod(SphereMapMethod):
     texgen makes them.  Needs point normals (smooth shading)."""
 
     name: ClassVar[str] = "spheremap_vertex"
-    shades_material: ClassVar[bool] = False  # the seed's per-vertex texgen: no PBR shading
-
-    @property
-    def blur_material(self) -> Material:
-        # a rough material still blurs the atlas the sphere map is remapped from
-        return Material.of(self.actor)
+    # The seed's per-vertex texgen: no PBR shading, but a rough material still blurs the
+    # atlas the sphere map is remapped from.
+    shades_material: ClassVar[bool] = False
 
     @classmethod
     def lookup(cls, variant: ShaderVariant):
