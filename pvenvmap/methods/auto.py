@@ -83,8 +83,8 @@ def choose(
         Whether the reflector sees itself.
     glossy : bool, default: False
         Whether its PBR material is rough (:mod:`pvenvmap.render.material`): ``planar``
-        has no cube atlas to blur, so a rough flat reflector is ``localized`` (exact
-        where the planar mirror would be, near objects included, and blurred).
+        blurs only what its mirrored view holds, so a rough flat reflector is
+        ``localized`` (near objects in place, and blurred over the whole lobe).
     roughness : float, default: 0.0
         Its PBR roughness: from :data:`ROUGH_ENOUGH` the blur hides the parallax an
         environment map misses, and near objects get the cube map.
@@ -99,7 +99,7 @@ def choose(
             return Choice(
                 "localized",
                 "the reflector is flat and rough: the distance-corrected map, blurred by its "
-                "roughness (a planar mirror has no blur)",
+                "roughness (a planar mirror blurs only what its mirrored view holds)",
             )
         return Choice("planar", "the reflector is flat: a planar mirror is exact")
     if concave:
