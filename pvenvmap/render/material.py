@@ -57,15 +57,14 @@ class Material:
     pbr : bool
         Drawn with VTK's PBR model.
     metallic, roughness : float
-    base : (3,) float
-        The property's colour (VTK's PBR takes it as linear; the shader reads VTK's own
-        ``diffuseColor``, which also holds a reflector's scalars).
+
+    The base colour is not here: the shader reads VTK's own ``diffuseColor`` (the
+    property's colour, or a reflector's scalars).
     """
 
     pbr: bool = False
     metallic: float = 1.0
     roughness: float = 0.0
-    base: tuple[float, float, float] = (1.0, 1.0, 1.0)
 
     @classmethod
     def of(cls, actor: vtkActor) -> Material:
@@ -77,7 +76,6 @@ class Material:
             pbr=True,
             metallic=float(np.clip(prop.GetMetallic(), 0.0, 1.0)),
             roughness=float(np.clip(prop.GetRoughness(), 0.0, 1.0)),
-            base=tuple(float(c) for c in prop.GetColor()),
         )
 
     @property
