@@ -17,9 +17,9 @@ import os
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
 import numpy as np
-import pyvista as pv
 
 import pvenvmap  # noqa: F401
+from pvenvmap.tools.glossy_bench import material_plotter, move
 from pvenvmap.tools.measure import frame_seconds
 
 MATERIALS = {
@@ -30,34 +30,17 @@ MATERIALS = {
 }
 
 
-def _plotter(method, material):
-    pl = pv.Plotter(off_screen=True, window_size=(640, 480))
-    pl.add_mesh(pv.Plane(center=(0, 0, -1.2), i_size=12, j_size=12), color="tan")
-    mover = pl.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
-    pl.add_mesh(pv.Cone(center=(-2.5, 0.5, 0)), color="green")
-    pl.add_mesh(pv.Sphere(radius=0.6, center=(0, 2.5, 0)), color="blue")
-    options = {} if method == "default" else {"method": method}
-    mirror = pl.add_mesh(
-        pv.Sphere(theta_resolution=80, phi_resolution=80),
-        dynamic_reflection=options or True,
-        **material,
-    )
-    pl.camera_position = [(0, -7, 3), (0, 0, 0), (0, 0, 1)]
-    pl.screenshot()  # the first frame makes the window and compiles the programs
-    pl.render()
-    return pl, mover, pl.reflections[mirror]
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--frames", type=int, default=9)
     args = parser.parse_args()
     for method in ("default", "cubemap", "spheremap", "localized"):
-        plotters = {name: _plotter(method, m) for name, m in MATERIALS.items()}
+        options = True if method == "default" else {"method": method}
+        plotters = {name: material_plotter(m, options=options) for name, m in MATERIALS.items()}
         times: dict[str, dict[str, list]] = {n: {"update": [], "idle": []} for n in plotters}
         for i in range(args.frames):
             for name, (pl, mover, _) in plotters.items():
-                mover.position = (0.0, 0.05 * ((i % 2) * 2 - 1), 0.0)
+                move(mover, i)
                 times[name]["update"].append(frame_seconds(pl))
                 times[name]["idle"].append(frame_seconds(pl))
         base = {k: np.median(v) for k, v in times["mirror"].items()}
