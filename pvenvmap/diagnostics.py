@@ -113,6 +113,7 @@ class SceneChecks:
         """Warning causes the reflection's method gets right (``Method.exact_for``)."""
         self.self_seen = 0.0
         self.closed = True  # whether the last shape check found the surface closed
+        self.centre_enclosed = False  # and the centre of its bounds shut in by it
         self._shape = ShapeCheck()
 
     def check_scene(self, props: Sequence[vtkProp3D], centroid: np.ndarray, radius: float) -> None:
@@ -157,15 +158,19 @@ class SceneChecks:
         surface = actor_data.world_surface(self.actor)
         # Cast about the reflector's own centre: far from the origin, world
         # coordinates leave too few digits for the rays' start offset.
-        surface.points = surface.points - np.asarray(surface.center)
+        centre = np.asarray(surface.center)
+        surface.points = surface.points - centre
         self.closed = shape.is_closed(surface.regular_faces)
+        cast = actor_data.ray_caster(surface)
         seen = shape.self_visibility(
             surface.points,
             surface.point_data["Normals"],
             closed=self.closed,
-            cast=actor_data.ray_caster(surface),
+            cast=cast,
         )
         self.self_seen = seen
+        # one locator for both: the concave method's self layer needs the centre outside
+        self.centre_enclosed = actor_data.encloses(cast, np.zeros(3))
         if warn:
             self.warn_shape()
 

@@ -227,10 +227,10 @@ class DynamicReflection:
         actor_data.mapper_input(self.actor)  # its pipeline brought up to date
         key = actor_data.change_key(self.actor)
         if key != self._radius_key:
-            points = actor_data.world_points(self.actor)
+            offsets = actor_data.world_points(self.actor) - self.centroid()
             self._radius_value = (
-                float(np.max(np.linalg.norm(points - self.centroid(), axis=1)))
-                if len(points)
+                float(np.sqrt(np.max(np.einsum("ij,ij->i", offsets, offsets))))
+                if len(offsets)
                 else 0.0
             )
             self._radius_key = key
@@ -410,6 +410,7 @@ class DynamicReflection:
             map_frame=self._pending_frame,
             screen_diameter=self.screen_diameter(),
             concave=self.checks.concave,
+            centre_enclosed=self.checks.centre_enclosed,
             before_view=self._before_view if self._others else None,
             environment=self.renderer,
         )

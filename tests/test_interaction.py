@@ -39,9 +39,12 @@ def test_an_interactive_orbit_keeps_the_map_and_the_still_frame_after_is_full_qu
         assert reflection.method.program == "quick"
         assert "interaction is under way" in reflection.reason
     window.SetDesiredUpdateRate(0.0001)  # the interaction ends: VTK's still frame
+    searches = reflection.method.deferred.searches
     pl.render()
     assert reflection.captures == captures + 1
-    assert reflection.method.program == "search"
+    # the search, once per pixel, read back by the main view
+    assert reflection.method.program == "cached"
+    assert reflection.method.deferred.searches == searches + 1
     assert "interaction" not in reflection.reason
     still = pl.screenshot().astype(int)
     camera = pl.camera_position
@@ -59,8 +62,10 @@ def test_a_script_at_the_still_rate_always_draws_full_quality():
     pl.screenshot()
     for _ in range(3):
         pl.camera.azimuth += 6.0
+        searches = reflection.method.deferred.searches
         pl.render()
-        assert reflection.method.program == "search"
+        assert reflection.method.program == "cached"
+        assert reflection.method.deferred.searches == searches + 1
     pl.close()
 
 

@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 
 from ..geometry import mirror, shape
-from ..render.actor_data import world_points
+from ..render.actor_data import mapper_input, world_points
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
@@ -47,6 +47,31 @@ class Choice(NamedTuple):
 
     name: str
     reason: str
+
+
+FLAT_SAMPLE = 4096
+"""Points of a large reflector whose plane is fitted first (:func:`reflector_is_flat`)."""
+
+SAMPLE_FAR_FROM_FLAT = 1e-2
+"""A sample that leaves its plane by this fraction of its extent (a thousand times
+:data:`~pvenvmap.geometry.mirror.FLAT_TOLERANCE`) shows the reflector is not flat: a
+least-squares plane and a sample's extent cannot account for so much."""
+
+
+def reflector_is_flat(actor: vtkActor) -> bool:
+    """:func:`is_flat` for the reflector's world points, decided on :data:`FLAT_SAMPLE` of
+    them when they are far from flat (a deforming million-point sphere: a plane fitted to
+    every point on every frame cost 40 ms)."""
+    data = mapper_input(actor)
+    if data is None or data.GetNumberOfPoints() <= FLAT_SAMPLE:
+        return is_flat(world_points(actor))
+    sample = world_points(actor, at_most=FLAT_SAMPLE)
+    try:
+        if mirror.fit_plane(sample)[2] > SAMPLE_FAR_FROM_FLAT:
+            return False
+    except ValueError:
+        pass  # a degenerate sample decides nothing
+    return is_flat(world_points(actor))
 
 
 def is_flat(points: np.ndarray) -> bool:
@@ -93,8 +118,7 @@ def choose(
     -------
     Choice
     """
-    points = world_points(actor)
-    if is_flat(points):
+    if reflector_is_flat(actor):
         if glossy:
             return Choice(
                 "localized",

@@ -53,6 +53,9 @@ class CaptureJob:
         The reflector's diameter on screen (pixels; ``inf`` from inside).
     concave : bool
         Whether the reflector sees itself (its shape check's verdict).
+    centre_enclosed : bool
+        Whether the reflector's surface shuts its centre in (the same check's; a
+        closed body seen from inside).
     before_view : callable or None
         Called with each capture camera's eye-to-world rotation and world
         position before it renders (other reflectors in view turn their
@@ -71,6 +74,7 @@ class CaptureJob:
     map_frame: np.ndarray
     screen_diameter: float
     concave: bool = False
+    centre_enclosed: bool = False
     before_view: Callable[[np.ndarray, np.ndarray], None] | None = None
     environment: Any = None
 

@@ -33,11 +33,9 @@ from ..geometry.sizing import clipping_range
 from ..render import screen_cache, surface_shader
 from ..render.actor_data import (
     change_key,
-    encloses,
     far_side_actor,
     surface_distance,
     touch_cameras,
-    world_surface,
 )
 from ..render.cube_capture import CubeCapture
 from ..render.distance_pass import DECODE_GLSL, DistancePass
@@ -46,6 +44,7 @@ from ..render.proxies import ProxyCache
 from ..render.screen_cache import ScreenCache
 from .base import CaptureJob
 from .cubemap import CubeMapMethod, cube_lookup_glsl
+from .localized_deferred import FLOATS, GBUFFER_IMPL, SAMPLERS, DeferredSearch
 from .localized_glsl import LOCALIZED_IMPL, SEARCH_GLSL
 from .registry import register
 
@@ -68,26 +67,23 @@ _UNIFORMS = (
     "pvenvmapSearch",
     "pvenvmapBias",
     "pvenvmapSelfFar",
-    "pvenvmapPass",
     "pvenvmapBackFar",
     "pvenvmapShellFar",
 )
 
-# pvenvmapPass: 0 the main view, 1 the self layer's normals, 2 the screen cache.
 _SEARCH = """
-  vec3 pvenvmapEnvColour = pvenvmapPass == 1 ? 0.5 + 0.5 * pvenvmapN
-      : pvenvmapLocalized(pvenvmapTexture, pvenvmapDistance, pvenvmapSelfTexture,
+  vec3 pvenvmapEnvColour = pvenvmapLocalized(pvenvmapTexture, pvenvmapDistance, pvenvmapSelfTexture,
                           pvenvmapSelfDistance, pvenvmapBackTexture, pvenvmapBackDistance,
                           pvenvmapShellDistance, pvenvmapOrigin, pvenvmapR);
-"""
-_WRITE_CACHE = """
-  if (pvenvmapPass == 2) { gl_FragData[0] = vec4(pvenvmapEnvColour, 1.0); }
 """
 _CUBE_LOOKUP = """
   vec3 pvenvmapEnvColour = texture(pvenvmapTexture, pvenvmapCubeMap(pvenvmapR)).rgb;
 """
-PROGRAMS = ("search", "cached", "quick")
+PROGRAMS = ("search", "cached", "quick", "rays", "normals")
 """The reflector's programs (:meth:`LocalizedMethod.lookup`)."""
+_WRITE_NORMALS = """
+  gl_FragData[0] = vec4(0.5 + 0.5 * pvenvmapN, 1.0);
+"""
 _READ_CACHE = """
   vec4 pvenvmapCachedColour = pvenvmapCached(pvenvmapScreen);
   vec3 pvenvmapEnvColour = pvenvmapCachedColour.a > 0.5 ? pvenvmapCachedColour.rgb
@@ -121,6 +117,7 @@ class LocalizedMethod(CubeMapMethod):
         self.self_map = RenderTarget(self.window, depth=False)
         self.self_distance = DistancePass(self.window)
         self.self_layer = False
+        self._self_key = None  # what the self layer was captured for
         # The scene without the objects near the reflector, coarser: what they hide.
         self.back_capture = CubeCapture(self.window)
         self.back_map = RenderTarget(self.window, depth=False)
@@ -129,7 +126,6 @@ class LocalizedMethod(CubeMapMethod):
         self.shell_distance = DistancePass(self.window)
         self.back_layer = False
         self._layers = (False, False)  # the layers the installed shader searches
-        self._enclosed: tuple = (None, False)
         self._back_far = 1.0
         self._shell_far = 1.0
         # id(actor) -> (actor, its far-side stand-in or None, the change key it was made at)
@@ -140,10 +136,10 @@ class LocalizedMethod(CubeMapMethod):
         self._self_far = 1.0
         self._centre = np.zeros(3)
         self._radius = 1.0
-        # The reflection colours of a frame where nothing changed, read back on the next.
+        # The reflection colours the main view reads, searched once per pixel.
         self.screen = ScreenCache(self.window)
+        self.deferred = DeferredSearch(self.window)
         self.program = "search"  # which of PROGRAMS draws the reflector now
-        self._last_view = None  # the last frame's screen_cache.view_key and views rendered
 
     @classmethod
     def lookup(
@@ -159,7 +155,19 @@ class LocalizedMethod(CubeMapMethod):
         rasterizer); ``"cached"``, the colours the search found last, read back from the
         screen cache; ``"quick"``, the plain cube-map lookup, for interactive frames.  The
         last two hold no search code at all: an untaken branch to it would cost most of
-        what it costs taken."""
+        what it costs taken; ``"rays"``, each fragment's ray written for the search once
+        per pixel (:mod:`pvenvmap.methods.localized_deferred`); ``"normals"``, the
+        reflector's own normals, for its self layer."""
+        if program in ("rays", "normals"):
+            write = GBUFFER_IMPL if program == "rays" else _WRITE_NORMALS
+            return [
+                ("fragment", "//VTK::Light::Dec", "//VTK::Light::Dec\n"),
+                (
+                    "fragment",
+                    "//VTK::Light::Impl",
+                    surface_shader.VIEW_AND_REFLECT + LOCALIZED_IMPL + write,
+                ),
+            ]
         if program in PROGRAMS[1:]:
             read = _READ_CACHE if program == "cached" else _CUBE_LOOKUP
             extra = screen_cache.READ_GLSL if program == "cached" else ""
@@ -197,8 +205,7 @@ class LocalizedMethod(CubeMapMethod):
                 + surface_shader.VIEW_AND_REFLECT
                 + LOCALIZED_IMPL
                 + _SEARCH
-                + surface_shader.shade("pvenvmapEnvColour", variant)
-                + _WRITE_CACHE,
+                + surface_shader.shade("pvenvmapEnvColour", variant),
             ),
         ]
 
@@ -213,7 +220,6 @@ class LocalizedMethod(CubeMapMethod):
         prop.SetTexture(SHELL_DISTANCE_TEXTURE, self.shell_distance.target.texture)
         # VTK declares a custom uniform only once it has a value.
         self._set_search_uniforms(np.zeros(3))
-        self.actor.GetShaderProperty().GetFragmentCustomUniforms().SetUniformi("pvenvmapPass", 0)
         prop.SetTexture(screen_cache.TEXTURE_NAME, self.screen.texture)
 
     def prepare(self, background) -> None:
@@ -241,7 +247,7 @@ class LocalizedMethod(CubeMapMethod):
         self._radius = max(0.5 * float(np.linalg.norm(bounds[1::2] - bounds[0::2])), 1e-12)
         # From inside a closed body (an airplane's fuselage) the layer would hold only the
         # inside of its walls, and rays from the outside meet it falsely: no layer there.
-        self.self_layer = job.concave and not self._centre_enclosed(job.centroid)
+        self.self_layer = job.concave and not job.centre_enclosed
         if self.self_layer:
             self._capture_self(job)
         self._capture_background(job)
@@ -258,30 +264,38 @@ class LocalizedMethod(CubeMapMethod):
 
     def main_view(self, *, still: bool, interactive: bool) -> None:
         """Before the main view draws.  While an interaction is under way, the plain
-        cube-map lookup of the last map; on a frame where nothing changed since the last
-        one, the search's colours drawn into the screen cache once and read back from then
-        on; any other frame searches in the main view itself."""
-        key = (
-            None
-            if interactive
-            else (screen_cache.view_key(self.renderer, self.actor), self.views_rendered)
-        )
-        previous, self._last_view = self._last_view, key
+        cube-map lookup of the last map; otherwise each pixel's ray searched once into
+        the screen cache, whenever the camera, the reflector or the map changed, and the
+        cached colours read by the main view; a reflector that one colour per pixel
+        cannot hold (:func:`~pvenvmap.render.screen_cache.can_cache`) searches in the
+        main view itself."""
         if interactive:
             self._use("quick")
             return
-        if not still or key != previous or not screen_cache.can_cache(self.actor):
+        if not screen_cache.can_cache(self.actor):
             self._use("search")
             return
-        if self.screen.key != key:  # the cache holds another frame's colours
-            self._use("search")
-            uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
-            uniforms.SetUniformi("pvenvmapPass", 2)
-            self.screen.draw(self.actor, self.renderer)
-            uniforms.SetUniformi("pvenvmapPass", 0)
-            touch_cameras(self.window)
+        key = (screen_cache.view_key(self.renderer, self.actor), self.views_rendered)
+        if self.screen.key != key:
+            self._search_screen()
             self.screen.key = key
         self._use("cached")
+
+    def _search_screen(self) -> None:
+        """The reflector's rays drawn alone as the main camera sees them, then searched."""
+        self._use("rays")
+        self.screen.draw(self.actor, self.renderer, target=self.deferred.rays)
+        prop = self.actor.GetProperty()
+        textures = {name: prop.GetTexture(name).GetTextureObject() for name in SAMPLERS}
+        floats = dict(zip(FLOATS, self._search_floats(), strict=True))
+        self.deferred.search(
+            self.screen.target,
+            textures,
+            floats,
+            self_layer=self._layers[0],
+            back_layer=self._layers[1],
+        )
+        touch_cameras(self.window)
 
     def _use(self, program: str) -> None:
         if program != self.program:
@@ -291,10 +305,6 @@ class LocalizedMethod(CubeMapMethod):
     def before_other_view(self) -> None:
         # another reflection's capture draws this one with its own camera: not the cache's
         self._use("search")
-
-    def render_views(self, job: CaptureJob, views: list[int]) -> None:
-        self._use("search")  # the self layer draws the reflector's normals through it
-        super().render_views(job, views)
 
     def _reinstall(self) -> None:
         """The shader again, for the layers captured now and the program in use."""
@@ -367,13 +377,6 @@ class LocalizedMethod(CubeMapMethod):
             self.back_map.ensure_size(*atlas.size)
             self._copier.copy(atlas, self.back_map, (0, 0, *atlas.size))
 
-    def _centre_enclosed(self, centroid: np.ndarray) -> bool:
-        """:func:`encloses` for the reflector and its centre, kept while they stay."""
-        key = change_key(self.actor)
-        if self._enclosed[0] != key:
-            self._enclosed = (key, encloses(world_surface(self.actor), centroid))
-        return self._enclosed[1]
-
     def _surface_distance(self, prop, centroid: np.ndarray) -> float:
         """:func:`surface_distance`, kept while the prop, its data and the centroid stay."""
         key = (*change_key(prop), tuple(centroid))
@@ -395,16 +398,29 @@ class LocalizedMethod(CubeMapMethod):
         return entry[1]
 
     def _capture_self(self, job: CaptureJob) -> None:
-        """The reflector alone, its normals drawn, from its centre into the layer."""
+        """The reflector alone, its normals drawn, from its centre into the layer.
+
+        The layer holds only the reflector's geometry, not the scene's lighting: a
+        recapture for the camera's lights (every frame of a scripted orbit) keeps it.
+        """
         scale = self.capture_scale(job.face_size)
+        key = (
+            change_key(self.actor),
+            tuple(np.asarray(job.centroid, dtype=float)),
+            job.face_size,
+            scale,
+            np.asarray(job.map_frame, dtype=float).tobytes(),
+        )
+        if key == self._self_key:
+            return
+        self._self_key = key
         clip = clipping_range(job.centroid, [self.actor.GetBounds()], scale=scale)
 
         def turn_to(eye_to_world: np.ndarray, eye_position: np.ndarray) -> None:
             self.face_view(eye_to_world, parallel=False, eye_position=eye_position)
 
-        uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
-        uniforms.SetUniformi("pvenvmapPass", 1)
-        uniforms.SetUniformf("pvenvmapReflectivity", 1.0)  # nothing of its lighting mixed in
+        drawn_with = self.program
+        self._use("normals")
         self.self_capture.capture(
             props=[self.actor],
             lights=job.lights,
@@ -416,8 +432,7 @@ class LocalizedMethod(CubeMapMethod):
             clip=clip,
             before_face=turn_to,
         )
-        uniforms.SetUniformi("pvenvmapPass", 0)
-        uniforms.SetUniformf("pvenvmapReflectivity", self.reflectivity)
+        self._use(drawn_with)
         atlas = self.self_capture.atlas
         self.self_map.ensure_size(*atlas.size)
         self._copier.copy(atlas, self.self_map, (0, 0, *atlas.size))
@@ -430,16 +445,25 @@ class LocalizedMethod(CubeMapMethod):
         super().face_view(eye_to_map, parallel=parallel, eye_position=eye_position)
         self._set_search_uniforms(np.asarray(eye_position, dtype=float) - self._centre)
 
+    def _search_floats(self) -> tuple[float, ...]:
+        """The search's float uniforms, in :data:`~.localized_deferred.FLOATS`' order."""
+        return (
+            float(self.lookup_scale),
+            self._far,
+            # Half the linear steps fall within two reflector radii of the surface.
+            2.0 * self._radius,
+            1e-4 * self._radius,
+            self._self_far,
+            self._back_far,
+            self._shell_far,
+        )
+
     def _set_search_uniforms(self, eye_origin: np.ndarray) -> None:
         uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
         uniforms.SetUniform3f("pvenvmapEyeOrigin", [float(v) for v in eye_origin])
-        uniforms.SetUniformf("pvenvmapFar", self._far)
-        # Half the linear steps fall within two reflector radii of the surface.
-        uniforms.SetUniformf("pvenvmapSearch", 2.0 * self._radius)
-        uniforms.SetUniformf("pvenvmapBias", 1e-4 * self._radius)
-        uniforms.SetUniformf("pvenvmapSelfFar", self._self_far)
-        uniforms.SetUniformf("pvenvmapBackFar", self._back_far)
-        uniforms.SetUniformf("pvenvmapShellFar", self._shell_far)
+        # pvenvmapScale is the shaded methods' own uniform (surface_shader.set_uniforms)
+        for name, value in zip(FLOATS[1:], self._search_floats()[1:], strict=True):
+            uniforms.SetUniformf(name, value)
 
     def images(self) -> dict[str, np.ndarray]:
         out = super().images()
@@ -464,10 +488,12 @@ class LocalizedMethod(CubeMapMethod):
         ):
             prop.RemoveTexture(name)
         self.screen.release()
+        self.deferred.release()
         self.distance.release()
         self.self_distance.release()
         self.self_capture.release()
         self.self_map.release()
+        self._self_key = None
         self.back_distance.release()
         self.back_capture.release()
         self.back_map.release()

@@ -177,15 +177,16 @@ def ray_caster(surface: pv.PolyData):
     return cast
 
 
-def encloses(surface: pv.PolyData, point: ArrayLike) -> bool:
-    """Whether ``point`` is shut in by ``surface``: rays from it in 14 directions (the axes
+def encloses(cast, point: ArrayLike) -> bool:
+    """Whether ``point`` is shut in by a surface: rays from it in 14 directions (the axes
     and the cube's diagonals) all meet it.
 
     Parameters
     ----------
-    surface : pyvista.PolyData
-        World-space surface (:func:`world_surface`).
+    cast : callable
+        The surface's :func:`ray_caster`.
     point : (3,) float
+        In the caster's coordinates.
 
     Returns
     -------
@@ -195,16 +196,22 @@ def encloses(surface: pv.PolyData, point: ArrayLike) -> bool:
     diagonals = np.array([(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
     directions = np.vstack([axes, -axes, diagonals / np.sqrt(3.0)])
     origins = np.repeat(np.asarray(point, dtype=float)[None], len(directions), axis=0)
-    return bool(ray_caster(surface)(origins, directions).all())
+    return bool(cast(origins, directions).all())
 
 
-def world_points(actor: vtkActor) -> np.ndarray:
-    """``(n, 3)`` world coordinates of the points ``actor`` draws (its transform applied)."""
+def world_points(actor: vtkActor, *, at_most: int | None = None) -> np.ndarray:
+    """``(n, 3)`` float world coordinates of the points ``actor`` draws (its transform
+    applied); with ``at_most``, no more than that many, evenly strided through them."""
     data = mapper_input(actor)
     if data is None or not hasattr(data, "GetPoints") or data.GetPoints() is None:
         return np.zeros((0, 3))
-    points = vtk_to_numpy(data.GetPoints().GetData()).astype(float)
+    points = vtk_to_numpy(data.GetPoints().GetData())
+    if at_most is not None and len(points) > at_most:
+        points = points[:: -(-len(points) // int(at_most))]
+    points = points.astype(float)
     matrix = matrix_to_numpy(actor.GetMatrix())
+    if np.array_equal(matrix, np.eye(4)):
+        return points  # most actors: a million points' product saved on every deformation
     return points @ matrix[:3, :3].T + matrix[:3, 3]
 
 

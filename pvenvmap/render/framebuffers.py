@@ -93,7 +93,7 @@ def gl_errors(render_window: vtkRenderWindow) -> list[int]:
 
 
 class RenderTarget:
-    """A framebuffer with one RGBA8 colour texture and a depth buffer.
+    """A framebuffer with RGBA8 (or RGBA32F) colour textures and a depth buffer.
 
     The depth buffer has 32 bits, as the window's own framebuffer has: VTK's translucent
     pass copies the opaque depth with a blit into a texture it sizes from the bound
@@ -106,11 +106,26 @@ class RenderTarget:
         Window whose context owns the framebuffer.
     depth : bool, default: True
         Whether to attach a depth buffer.
+    colours : int, default: 1
+        How many colour attachments a draw writes (``gl_FragData[0]`` ...); ``texture``
+        is the first's.
+    floats : bool, default: False
+        32-bit float channels (positions and directions), nearest-filtered, in place of
+        8-bit colours.
     """
 
-    def __init__(self, render_window: vtkRenderWindow, *, depth: bool = True) -> None:
+    def __init__(
+        self,
+        render_window: vtkRenderWindow,
+        *,
+        depth: bool = True,
+        colours: int = 1,
+        floats: bool = False,
+    ) -> None:
         self._window = render_window
         self._depth = depth
+        self._colours = int(colours)
+        self._floats = bool(floats)
         self.fbo = vtk.vtkOpenGLFramebufferObject()
         self.fbo.SetContext(render_window)
         self.size = (0, 0)
@@ -129,19 +144,29 @@ class RenderTarget:
         try:
             if self.size == (0, 0):
                 self.fbo.PopulateFramebuffer(
-                    width, height, True, 1, vtk.VTK_UNSIGNED_CHAR, self._depth, 32, 0, False
+                    width,
+                    height,
+                    True,
+                    self._colours,
+                    vtk.VTK_FLOAT if self._floats else vtk.VTK_UNSIGNED_CHAR,
+                    self._depth,
+                    32,
+                    0,
+                    False,
                 )
             else:
                 self.fbo.Resize(width, height)
         finally:
             state.PopFramebufferBindings()
         self.size = (width, height)
-        tobj = self.fbo.GetColorAttachmentAsTextureObject(0)
-        tobj.SetMinificationFilter(vtk.vtkTextureObject.Linear)
-        tobj.SetMagnificationFilter(vtk.vtkTextureObject.Linear)
-        tobj.SetWrapS(vtk.vtkTextureObject.ClampToEdge)
-        tobj.SetWrapT(vtk.vtkTextureObject.ClampToEdge)
-        self.texture.SetTextureObject(tobj)
+        filtering = vtk.vtkTextureObject.Nearest if self._floats else vtk.vtkTextureObject.Linear
+        for index in range(self._colours):
+            tobj = self.fbo.GetColorAttachmentAsTextureObject(index)
+            tobj.SetMinificationFilter(filtering)
+            tobj.SetMagnificationFilter(filtering)
+            tobj.SetWrapS(vtk.vtkTextureObject.ClampToEdge)
+            tobj.SetWrapT(vtk.vtkTextureObject.ClampToEdge)
+        self.texture.SetTextureObject(self.fbo.GetColorAttachmentAsTextureObject(0))
         self.texture.Modified()
         return True
 
@@ -166,7 +191,14 @@ class RenderTarget:
         drew translucent actors through the opaque ones that hide them.
         """
         self.fbo.Bind(GL_FRAMEBUFFER)
-        self.fbo.ActivateDrawBuffer(0)
+        if self._colours == 1:
+            self.fbo.ActivateDrawBuffer(0)
+        else:
+            self.fbo.ActivateDrawBuffers(self._colours)
+
+    def texture_object(self, index: int = 0):
+        """The ``vtkTextureObject`` of colour attachment ``index`` (for :class:`QuadPass`)."""
+        return self.fbo.GetColorAttachmentAsTextureObject(index)
 
     def read_rgb(self) -> np.ndarray:
         """Copy the colour attachment to the CPU (for tests and benchmarks).

@@ -124,23 +124,32 @@ class ScreenCache:
             self.target.ensure_size(1, 1)
             self.target.clear((0.0, 0.0, 0.0))
 
-    def draw(self, actor: vtkActor, renderer: vtkRenderer) -> None:
-        """Draw ``actor`` alone as ``renderer``'s camera sees it into the cache.
+    def draw(
+        self, actor: vtkActor, renderer: vtkRenderer, target: RenderTarget | None = None
+    ) -> None:
+        """Draw ``actor`` alone as ``renderer``'s camera sees it into the cache, or into
+        ``target`` (window-sized, as the cache is).
 
-        The actor's program must write its bare reflection colour with alpha 1 while
-        this runs (the caller sets it to).
+        The actor's program must write what the target holds while this runs (the
+        caller sets it to): its bare reflection colour with alpha 1 for the cache.
         """
         width, height = self._window.GetActualSize()
         self.target.ensure_size(max(int(width), 1), max(int(height), 1))
+        target = self.target if target is None else target
+        target.ensure_size(*self.target.size)
         ren = self.renderer
         props = ren.GetViewProps()
         if props.GetNumberOfItems() != 1 or props.GetItemAsObject(0) is not actor:
             detach_props(ren)
             ren.AddViewProp(actor)
         ren.SetViewport(renderer.GetViewport())
-        ren.GetActiveCamera().DeepCopy(renderer.GetActiveCamera())
+        camera = ren.GetActiveCamera()
+        camera.DeepCopy(renderer.GetActiveCamera())
+        # Without this a reflector moved under a still camera drew nothing here: VTK
+        # kept the matrices it had sent with the camera copied last
+        camera.Modified()
         with saved_framebuffers(self._window):
-            self.target.bind_for_drawing()
+            target.bind_for_drawing()
             ren.Render()
         self.draws += 1
 

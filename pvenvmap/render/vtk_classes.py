@@ -4,7 +4,7 @@
 ``import pvenvmap`` to what it needs.
 """
 
-from vtkmodules.vtkCommonCore import VTK_UNSIGNED_CHAR, reference, vtkPoints
+from vtkmodules.vtkCommonCore import VTK_FLOAT, VTK_UNSIGNED_CHAR, reference, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkCellLocator, vtkImageData, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkQuadricClustering
 from vtkmodules.vtkRenderingCore import (
@@ -32,6 +32,7 @@ mutable = reference
 
 __all__ = [
     "VTK_FLAT",
+    "VTK_FLOAT",
     "VTK_SCALAR_MODE_USE_CELL_DATA",
     "VTK_SCALAR_MODE_USE_CELL_FIELD_DATA",
     "VTK_SURFACE",

@@ -54,3 +54,40 @@ def test_a_method_asked_for_by_name_is_kept_and_says_so(make_plotter):
     reflection = pl.reflections[actor]
     assert reflection.method.name == "cubemap"
     assert reflection.reason == "method='cubemap' was asked for"
+
+
+@pytest.mark.parametrize(
+    ("bump", "flat"),
+    [(0.0, True), (1e-3, False), (0.3, False)],
+)
+def test_a_large_reflectors_flatness_is_decided_as_on_every_point(bump, flat):
+    """A large mesh is fitted on a sample first: far from flat settles it, anything nearer
+    is fitted on every point, so one point lifted by a thousandth of the extent (which a
+    sample misses) still makes a curved mirror."""
+    import numpy as np
+
+    from pvenvmap.methods import auto
+
+    plane = pv.Plane(i_size=1.0, j_size=1.0, i_resolution=120, j_resolution=120)
+    assert plane.n_points > auto.FLAT_SAMPLE
+    plane.points[plane.n_points // 2 + 1, 2] += bump
+    if bump == 0.3:  # far from flat everywhere
+        plane.points[:, 2] += 0.3 * np.sin(6.0 * plane.points[:, 0])
+    actor = pv.Actor(mapper=pv.DataSetMapper(plane))
+    assert auto.reflector_is_flat(actor) is flat
+    assert auto.is_flat(plane.points) is flat
+
+
+def test_world_points_sampled_and_transformed():
+    import numpy as np
+
+    from pvenvmap.render.actor_data import world_points
+
+    sphere = pv.Sphere(theta_resolution=100, phi_resolution=100)
+    actor = pv.Actor(mapper=pv.DataSetMapper(sphere))
+    actor.position = (1.0, 2.0, 3.0)
+    sample = world_points(actor, at_most=500)
+    assert 250 <= len(sample) <= 500
+    offset = np.array([1.0, 2.0, 3.0])
+    np.testing.assert_allclose(sample, sphere.points[:: -(-sphere.n_points // 500)] + offset)
+    np.testing.assert_allclose(world_points(actor), sphere.points + offset)

@@ -1,9 +1,11 @@
-"""localized's still frames: the search's colours read back from the screen cache.
+"""localized's search once per pixel, read back from the screen cache.
 
-A frame where nothing changed draws the reflector with a program that reads its pixel from
-the cache the search filled once; any change searches again.  The pictures must be the
-search's: identical wherever the cache saw the reflector at a pixel's centre, a neighbour's
-colour on the silhouette pixels it did not.
+A frame where the camera, the map or the reflector changed draws the reflector's rays and
+searches each pixel once into the cache (``methods/localized_deferred.py``); the main view
+reads its pixel from the cache, and frames where nothing changed search nothing.  The
+pictures must be what the search in the surface's own program draws: identical wherever
+the cache saw the reflector at a pixel's centre, a neighbour's colour on the silhouette
+pixels it did not.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ import pytest
 import pyvista as pv
 
 import pvenvmap  # noqa: F401
+from pvenvmap.render import screen_cache
 
 SIZE = (400, 300)
 CAMERA = [(5.0, -5.0, 3.0), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
@@ -48,24 +51,64 @@ def _agree(a, b, mask):
     return float(np.mean(np.abs(a - b).max(axis=2)[mask] <= 2))
 
 
+def _searched_in_the_surface(monkeypatch, **kwargs):
+    """The same scene with the search in the reflector's own program, every frame."""
+    with monkeypatch.context() as patch:
+        patch.setattr(screen_cache, "can_cache", lambda actor: False)
+        pl, reflection, _ = _scene(**kwargs)
+        image = pl.screenshot().astype(int)
+        assert reflection.method.program == "search"
+        assert reflection.method.screen.draws == 0
+    pl.close()
+    return image
+
+
 @pytest.mark.parametrize("mirror_kwargs", [{}, {"options": {"reflectivity": 0.6}}])
-def test_a_still_frame_reads_the_search_back_and_shows_the_same_picture(mirror_kwargs):
+def test_the_search_once_per_pixel_shows_what_the_surface_search_shows(monkeypatch, mirror_kwargs):
+    expected = _searched_in_the_surface(monkeypatch, mirror_kwargs=dict(mirror_kwargs))
     pl, reflection, _ = _scene(mirror_kwargs=dict(mirror_kwargs))
-    first = pl.screenshot().astype(int)  # searched in the main view
+    first = pl.screenshot().astype(int)
     method = reflection.method
-    assert method.screen.draws == 0
+    assert method.program == "cached"
+    assert method.screen.draws == method.deferred.searches == 1
     for _ in range(3):
         pl.render()
     still = pl.screenshot().astype(int)
-    assert method.screen.draws == 1, "the cache is drawn once, on the first still frame"
+    assert method.screen.draws == 1, "frames where nothing changed search nothing"
+    np.testing.assert_array_equal(still, first)
     mask = _mirror_pixels()
     assert mask.sum() > 3000
     # where a multisampled pixel blends two triangles the cache holds the one at its
     # centre: the same colour where the search is continuous
-    assert _agree(still, first, mask) >= 0.99
-    changed = np.abs(still - first).max(axis=2) > 2
+    assert _agree(first, expected, mask) >= 0.99
+    changed = np.abs(first - expected).max(axis=2) > 2
     assert changed.mean() < 0.01
     pl.close()
+
+
+def test_a_concave_reflector_searched_once_per_pixel_sees_itself(monkeypatch):
+    """The self layer (a bowl's inside reflecting itself) in the quad's search as in the
+    surface's."""
+    bowl = pv.Sphere(theta_resolution=60, phi_resolution=60).clip("z", invert=False)
+    with monkeypatch.context() as patch:
+        patch.setattr(screen_cache, "can_cache", lambda actor: False)
+        expected_pl = pv.Plotter(off_screen=True, window_size=SIZE)
+        expected_pl.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
+        mirror = expected_pl.add_mesh(bowl, dynamic_reflection={"method": "localized"})
+        expected_pl.camera_position = [(3.0, -3.0, 3.0), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
+        expected = expected_pl.screenshot().astype(int)
+        assert expected_pl.reflections[mirror].method.self_layer
+        expected_pl.close()
+    pl = pv.Plotter(off_screen=True, window_size=SIZE)
+    pl.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
+    mirror = pl.add_mesh(bowl, dynamic_reflection={"method": "localized"})
+    pl.camera_position = [(3.0, -3.0, 3.0), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
+    image = pl.screenshot().astype(int)
+    method = pl.reflections[mirror].method
+    assert method.self_layer and method.program == "cached"
+    pl.close()
+    changed = np.abs(image - expected).max(axis=2) > 2
+    assert changed.mean() < 0.01
 
 
 @pytest.mark.parametrize(
@@ -92,15 +135,18 @@ def test_any_change_searches_again_and_matches_a_fresh_plotter():
     assert reflection.method.screen.draws == 1
     ball.position = (0.5, 0.0, 0.0)  # the scene changes: a recapture, and a search
     pl.render()
+    assert reflection.method.screen.draws == 2
     moved = pl.screenshot().astype(int)
     fresh, _, fresh_ball = _scene()
     fresh_ball.position = (0.5, 0.0, 0.0)
     expected = fresh.screenshot().astype(int)
     fresh.close()
     np.testing.assert_array_equal(moved, expected)
+    captures = reflection.captures
     pl.camera.azimuth = 10.0  # the camera turns: no recapture, but the search runs again
     pl.render()
-    assert reflection.method.screen.draws == 1
+    assert reflection.method.screen.draws == 3
+    assert reflection.captures == captures + 1  # the camera's lights turned too
     pl.close()
 
 
@@ -137,3 +183,31 @@ def test_two_still_reflectors_read_back_and_never_recapture_each_other():
     assert (reflection.captures, other.captures) == captures
     assert reflection.method.program == other.method.program == "cached"
     pl.close()
+
+
+def test_a_moved_reflector_is_searched_where_it_is_now(monkeypatch):
+    """The cache's renderer draws the reflector where it stands now: moved, the camera
+    turned to it, it once drew nothing there (the main view showed the plain cube-map
+    lookup, 0.98 of the room's walls where they belong)."""
+    from pvenvmap.tools import regimes, scenes
+
+    def moved():
+        pl = pv.Plotter(off_screen=True, window_size=(160, 160))
+        mirror = regimes.add_room_mirror(pl, method="localized")
+        pl.camera_position = scenes.ROOM_CAMERAS[0]
+        pl.screenshot()
+        mirror.position = (2.0, -1.5, 1.0)
+        pl.camera.focal_point = (2.0, -1.5, 1.0)
+        pl.render()
+        image = pl.screenshot().astype(int)
+        draws = pl.reflections[mirror].method.screen.draws
+        pl.close()
+        return image, draws
+
+    with monkeypatch.context() as patch:
+        patch.setattr(screen_cache, "can_cache", lambda actor: False)
+        expected, draws = moved()
+        assert draws == 0
+    image, draws = moved()
+    assert draws == 2
+    assert np.mean(np.abs(image - expected).max(axis=2) > 2) < 0.01

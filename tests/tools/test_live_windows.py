@@ -162,5 +162,5 @@ def test_a_drag_with_the_interactors_own_events_keeps_the_map_until_it_ends(disp
         assert program == "quick"
         assert captures == shown[1], "no recapture while the drag lasts"
     assert released[3] < 1.0
-    assert released[2] == "search"
+    assert released[2] == "cached"  # searched once per pixel, read back
     assert released[1] == shown[1] + 1, "the still frame recaptures what the camera's lights lit"

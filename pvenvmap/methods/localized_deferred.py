@@ -1,0 +1,148 @@
+"""``localized``'s search run once per pixel: a G-buffer of rays, searched in a quad pass.
+
+Drawn as a surface, the search runs once per *fragment*, and a software rasterizer shades
+fragments in blocks of pixels with the lanes a triangle misses masked off but computed:
+a mesh whose triangles are a pixel or smaller (a million-triangle sphere, a fine
+isosurface) runs the search many times per pixel it shows.  Here the reflector is drawn
+alone with a program that only writes each pixel's ray (its start, lifted off the
+surface, and its reflected direction, in the map's frame, :data:`GBUFFER_IMPL`) into two
+float textures; one quad then searches each covered pixel once
+(:class:`DeferredSearch`), into the screen cache that the main view reads its
+reflection colours from (:mod:`pvenvmap.render.screen_cache`).
+
+The quad runs the same GLSL (:data:`~pvenvmap.methods.localized_glsl.SEARCH_GLSL`) on
+the same 32-bit inputs the fragment would have computed, so a pixel's colour is the
+one the search in the surface's own program gives there.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from ..render.distance_pass import DECODE_GLSL
+from ..render.framebuffers import QuadPass, RenderTarget
+from .cubemap import cube_lookup_glsl
+from .localized_glsl import SEARCH_GLSL
+
+if TYPE_CHECKING:
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow
+
+GBUFFER_IMPL = """
+  gl_FragData[0] = vec4(pvenvmapOrigin, 1.0);
+  gl_FragData[1] = vec4(pvenvmapR, 1.0);
+"""
+"""GLSL after ``LOCALIZED_IMPL``: the ray this fragment would search (alpha 1: covered)."""
+
+SAMPLERS = (
+    "pvenvmapTexture",
+    "pvenvmapDistance",
+    "pvenvmapSelfTexture",
+    "pvenvmapSelfDistance",
+    "pvenvmapBackTexture",
+    "pvenvmapBackDistance",
+    "pvenvmapShellDistance",
+)
+"""The search's textures, in :func:`pvenvmapLocalized`'s order of parameters."""
+
+FLOATS = (
+    "pvenvmapScale",
+    "pvenvmapFar",
+    "pvenvmapSearch",
+    "pvenvmapBias",
+    "pvenvmapSelfFar",
+    "pvenvmapBackFar",
+    "pvenvmapShellFar",
+)
+"""The search's float uniforms (the surface's program has them as custom uniforms)."""
+
+
+def search_fragment_shader(*, self_layer: bool, back_layer: bool) -> str:
+    """The quad's fragment program: each covered pixel's ray searched once."""
+    declarations = "".join(f"uniform sampler2D {name};\n" for name in SAMPLERS)
+    declarations += "".join(f"uniform float {name};\n" for name in FLOATS)
+    arguments = ", ".join(SAMPLERS)
+    return f"""//VTK::System::Dec
+//VTK::Output::Dec
+in vec2 sourceCoord;
+uniform sampler2D pvenvmapRayOrigins;
+uniform sampler2D pvenvmapRayDirections;
+{declarations}
+#define PVENVMAP_SELF_LAYER {int(self_layer)}
+#define PVENVMAP_BACK_LAYER {int(back_layer)}
+{cube_lookup_glsl()}
+{DECODE_GLSL}
+{SEARCH_GLSL}
+void main()
+{{
+  // the quad covers the whole target: sourceCoord is this pixel's centre
+  ivec2 pixel = ivec2(sourceCoord * vec2(textureSize(pvenvmapRayOrigins, 0)));
+  vec4 origin = texelFetch(pvenvmapRayOrigins, pixel, 0);
+  if (origin.a < 0.5)
+  {{
+    gl_FragData[0] = vec4(0.0);  // no reflector here
+    return;
+  }}
+  vec3 r = texelFetch(pvenvmapRayDirections, pixel, 0).xyz;
+  gl_FragData[0] = vec4(pvenvmapLocalized({arguments}, origin.xyz, r), 1.0);
+}}
+"""
+
+
+class DeferredSearch:
+    """The rays of one reflector's pixels, and the pass that searches them.
+
+    Parameters
+    ----------
+    render_window : vtkOpenGLRenderWindow
+    """
+
+    def __init__(self, render_window: vtkRenderWindow) -> None:
+        self._window = render_window
+        # colour 0: ray start (xyz, alpha 1 where covered); colour 1: direction
+        self.rays = RenderTarget(render_window, colours=2, floats=True)
+        self._passes: dict[tuple[bool, bool], QuadPass] = {}
+        self.searches = 0
+
+    def ensure_size(self, width: int, height: int) -> None:
+        """Rays for a ``width`` x ``height`` window."""
+        self.rays.ensure_size(max(int(width), 1), max(int(height), 1))
+
+    def search(
+        self,
+        destination: RenderTarget,
+        textures: dict,
+        floats: dict[str, float],
+        *,
+        self_layer: bool,
+        back_layer: bool,
+    ) -> None:
+        """Search every pixel :attr:`rays` holds into ``destination`` (the same size):
+        its colour with alpha 1, or alpha 0 where no ray is.
+
+        ``textures`` maps each of :data:`SAMPLERS` to a ``vtkTextureObject``, ``floats``
+        each of :data:`FLOATS` to its value.
+        """
+        layers = (bool(self_layer), bool(back_layer))
+        quad = self._passes.get(layers)
+        if quad is None:
+            quad = QuadPass(
+                self._window,
+                search_fragment_shader(self_layer=layers[0], back_layer=layers[1]),
+            )
+            self._passes[layers] = quad
+        quad.draw(
+            destination,
+            (0, 0, *destination.size),
+            self.rays.texture_object(0),
+            "pvenvmapRayOrigins",
+            textures={"pvenvmapRayDirections": self.rays.texture_object(1), **textures},
+            **{name: floats[name] for name in FLOATS},
+        )
+        self.searches += 1
+
+    def release(self) -> None:
+        """Free the rays and the passes' vertex arrays."""
+        for quad in self._passes.values():
+            quad.release()
+        self._passes = {}
+        self.rays.release()
