@@ -98,3 +98,52 @@ def ray_sphere(origins: ArrayLike, directions: ArrayLike, center: ArrayLike, rad
     disc = b * b - c
     t = -b - np.sqrt(np.maximum(disc, 0.0))
     return np.where((disc >= 0) & (t > 0), t, np.inf)
+
+
+def screen_rect(
+    bounds: ArrayLike, composite_matrix, viewport: tuple[int, int, int, int], *, pad: int = 2
+) -> tuple[int, int, int, int]:
+    """The pixels a box can cover: its projection's bounding rectangle, padded, in a viewport.
+
+    Parameters
+    ----------
+    bounds : (6,) float
+        ``(xmin, xmax, ymin, ymax, zmin, zmax)``, world.
+    composite_matrix : (4, 4) float
+        World to normalised-device matrix (VTK's
+        ``GetCompositeProjectionTransformMatrix(aspect, -1, 1)``).
+    viewport : tuple of int
+        ``(x0, y0, width, height)``: the pixels the normalised device square fills (OpenGL's
+        convention: y0 is the bottom row).
+    pad : int, default: 2
+        Pixels added on every side.
+
+    Returns
+    -------
+    tuple of int
+        ``(x0, y0, width, height)`` within ``viewport``: the whole of it when a corner lies
+        behind the eye (the projection wraps round), width or height 0 when the box is out
+        of view.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from pvenvmap.geometry.camera_rays import screen_rect
+    >>> screen_rect((-0.5, 0.5, -0.5, 0.5, -0.5, 0.5), np.eye(4), (0, 0, 100, 100), pad=0)
+    (25, 25, 50, 50)
+    """
+    b = np.asarray(bounds, dtype=float)
+    corners = np.array([(x, y, z, 1.0) for x in b[0:2] for y in b[2:4] for z in b[4:6]])
+    clip = corners @ np.asarray(composite_matrix, dtype=float).T
+    x0, y0, width, height = (int(v) for v in viewport)
+    w = clip[:, 3]
+    if np.any(w <= 1e-9 * np.max(np.abs(w))):
+        return (x0, y0, width, height)
+    ndc = clip[:, :2] / w[:, None]
+    lo = (ndc.min(axis=0) + 1.0) * 0.5 * (width, height)
+    hi = (ndc.max(axis=0) + 1.0) * 0.5 * (width, height)
+    left = min(max(int(np.floor(lo[0])) - pad, 0), width)
+    bottom = min(max(int(np.floor(lo[1])) - pad, 0), height)
+    right = max(min(int(np.ceil(hi[0])) + pad, width), left)
+    top = max(min(int(np.ceil(hi[1])) + pad, height), bottom)
+    return (x0 + left, y0 + bottom, right - left, top - bottom)

@@ -28,6 +28,7 @@ from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
+from ..geometry.camera_rays import screen_rect
 from ..geometry.shape import bounds_distance
 from ..geometry.sizing import clipping_range
 from ..render import screen_cache, surface_shader
@@ -292,10 +293,24 @@ class LocalizedMethod(CubeMapMethod):
             self.screen.target,
             textures,
             floats,
+            rect=self._screen_rect(),
             self_layer=self._layers[0],
             back_layer=self._layers[1],
         )
         touch_cameras(self.window)
+
+    def _screen_rect(self) -> tuple[int, int, int, int]:
+        """The window pixels the reflector can cover (all of the renderer's in a tiled
+        render, whose tiles VTK projects its own way)."""
+        width, height = self.renderer.GetSize()
+        x0, y0 = self.renderer.GetOrigin()
+        viewport = (int(x0), int(y0), int(width), int(height))
+        if tuple(self.window.GetTileScale()) != (1, 1):
+            return viewport
+        camera = self.renderer.GetActiveCamera()
+        composite = camera.GetCompositeProjectionTransformMatrix(width / max(height, 1), -1.0, 1.0)
+        matrix = np.array([composite.GetElement(i, j) for i in range(4) for j in range(4)])
+        return screen_rect(self.actor.GetBounds(), matrix.reshape(4, 4), viewport)
 
     def _use(self, program: str) -> None:
         if program != self.program:

@@ -64,6 +64,7 @@ def search_fragment_shader(*, self_layer: bool, back_layer: bool) -> str:
     return f"""//VTK::System::Dec
 //VTK::Output::Dec
 in vec2 sourceCoord;
+uniform float pvenvmapRectX, pvenvmapRectY, pvenvmapRectWidth, pvenvmapRectHeight;
 uniform sampler2D pvenvmapRayOrigins;
 uniform sampler2D pvenvmapRayDirections;
 {declarations}
@@ -74,8 +75,9 @@ uniform sampler2D pvenvmapRayDirections;
 {SEARCH_GLSL}
 void main()
 {{
-  // the quad covers the whole target: sourceCoord is this pixel's centre
-  ivec2 pixel = ivec2(sourceCoord * vec2(textureSize(pvenvmapRayOrigins, 0)));
+  // sourceCoord runs over the rectangle drawn: this pixel's centre
+  ivec2 pixel = ivec2(vec2(pvenvmapRectX, pvenvmapRectY)
+                      + sourceCoord * vec2(pvenvmapRectWidth, pvenvmapRectHeight));
   vec4 origin = texelFetch(pvenvmapRayOrigins, pixel, 0);
   if (origin.a < 0.5)
   {{
@@ -113,15 +115,21 @@ class DeferredSearch:
         textures: dict,
         floats: dict[str, float],
         *,
+        rect: tuple[int, int, int, int],
         self_layer: bool,
         back_layer: bool,
     ) -> None:
-        """Search every pixel :attr:`rays` holds into ``destination`` (the same size):
-        its colour with alpha 1, or alpha 0 where no ray is.
+        """Search the pixels of ``rect`` (``(x0, y0, width, height)``) that :attr:`rays`
+        holds into ``destination`` (the same size): each one's colour with alpha 1, or
+        alpha 0 where no ray is.  Pixels outside ``rect`` keep what they held.
 
         ``textures`` maps each of :data:`SAMPLERS` to a ``vtkTextureObject``, ``floats``
-        each of :data:`FLOATS` to its value.
+        each of :data:`FLOATS` to its value.  On a software rasterizer a pixel without a
+        ray costs about what one with a ray costs, so ``rect`` should be no larger than
+        what the reflector covers (:func:`pvenvmap.geometry.camera_rays.screen_rect`).
         """
+        if rect[2] <= 0 or rect[3] <= 0:
+            return
         layers = (bool(self_layer), bool(back_layer))
         quad = self._passes.get(layers)
         if quad is None:
@@ -130,12 +138,17 @@ class DeferredSearch:
                 search_fragment_shader(self_layer=layers[0], back_layer=layers[1]),
             )
             self._passes[layers] = quad
+        x0, y0, width, height = (float(v) for v in rect)
         quad.draw(
             destination,
-            (0, 0, *destination.size),
+            tuple(int(v) for v in rect),
             self.rays.texture_object(0),
             "pvenvmapRayOrigins",
             textures={"pvenvmapRayDirections": self.rays.texture_object(1), **textures},
+            pvenvmapRectX=x0,
+            pvenvmapRectY=y0,
+            pvenvmapRectWidth=width,
+            pvenvmapRectHeight=height,
             **{name: floats[name] for name in FLOATS},
         )
         self.searches += 1

@@ -1,0 +1,75 @@
+"""The pixels a box can cover on screen (:func:`pvenvmap.geometry.camera_rays.screen_rect`):
+every point of the box in front of the eye projects inside the rectangle."""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from pvenvmap.geometry.camera_rays import screen_rect
+
+VIEWPORT = (10, 20, 320, 240)
+
+
+def _look_at(eye, target, view_angle_deg=30.0, aspect=320 / 240, near=0.01, far=100.0):
+    """World to normalised-device matrix of a perspective camera (OpenGL's)."""
+    forward = np.asarray(target, float) - eye
+    forward /= np.linalg.norm(forward)
+    up = np.array([0.0, 0.0, 1.0]) if abs(forward[2]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    right = np.cross(forward, up)
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    view = np.eye(4)
+    view[:3, :3] = np.vstack([right, up, -forward])
+    view[:3, 3] = -view[:3, :3] @ eye
+    f = 1.0 / np.tan(np.radians(view_angle_deg) / 2.0)
+    projection = np.zeros((4, 4))
+    projection[0, 0], projection[1, 1] = f / aspect, f
+    projection[2, 2] = (far + near) / (near - far)
+    projection[2, 3] = 2.0 * far * near / (near - far)
+    projection[3, 2] = -1.0
+    return projection @ view
+
+
+def _pixels(points, matrix, viewport):
+    clip = np.column_stack([points, np.ones(len(points))]) @ matrix.T
+    front = clip[:, 3] > 0
+    ndc = clip[front, :2] / clip[front, 3:]
+    inside = np.all(np.abs(ndc) <= 1.0, axis=1)
+    x0, y0, w, h = viewport
+    return np.column_stack([x0 + (ndc[inside, 0] + 1) / 2 * w, y0 + (ndc[inside, 1] + 1) / 2 * h])
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    centre=st.tuples(*[st.floats(-3.0, 3.0)] * 3),
+    half=st.tuples(*[st.floats(0.01, 1.0)] * 3),
+    eye=st.tuples(*[st.floats(-8.0, 8.0)] * 3),
+)
+def test_every_visible_point_of_the_box_is_inside_its_rectangle(centre, half, eye):
+    eye = np.asarray(eye)
+    if np.linalg.norm(eye) < 5.0:
+        eye = eye / max(np.linalg.norm(eye), 1e-6) * 5.0 + 0.1
+    matrix = _look_at(eye, np.zeros(3))
+    c, h = np.asarray(centre), np.asarray(half)
+    bounds = np.ravel(np.column_stack([c - h, c + h]))
+    x0, y0, w, hh = screen_rect(bounds, matrix, VIEWPORT)
+    assert VIEWPORT[0] <= x0 and x0 + w <= VIEWPORT[0] + VIEWPORT[2]
+    assert VIEWPORT[1] <= y0 and y0 + hh <= VIEWPORT[1] + VIEWPORT[3]
+    points = c + h * np.random.default_rng(0).uniform(-1.0, 1.0, (2000, 3))
+    pixels = _pixels(points, matrix, VIEWPORT)
+    assert np.all(pixels[:, 0] >= x0) and np.all(pixels[:, 0] <= x0 + w)
+    assert np.all(pixels[:, 1] >= y0) and np.all(pixels[:, 1] <= y0 + hh)
+
+
+def test_a_box_round_the_eye_covers_the_whole_viewport_and_one_out_of_view_nothing():
+    matrix = _look_at(np.array([5.0, 0.0, 0.0]), np.zeros(3))
+    around = (4.0, 6.0, -1.0, 1.0, -1.0, 1.0)
+    assert screen_rect(around, matrix, VIEWPORT) == VIEWPORT
+    behind = (8.0, 9.0, -0.5, 0.5, -0.5, 0.5)
+    assert screen_rect(behind, matrix, VIEWPORT) == VIEWPORT  # behind the eye: no rectangle
+    aside = (0.0, 0.5, 40.0, 41.0, -0.5, 0.5)  # far off to one side, in front
+    assert screen_rect(aside, matrix, VIEWPORT, pad=0)[2] == 0
+    small = screen_rect((-0.1, 0.1, -0.1, 0.1, -0.1, 0.1), matrix, VIEWPORT, pad=0)
+    assert 0 < small[2] < 40 and 0 < small[3] < 40
