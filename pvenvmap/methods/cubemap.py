@@ -38,9 +38,11 @@ def cube_lookup_glsl(frames: Sequence[FaceFrame] | None = None) -> str:
     """GLSL functions that look a direction up in the 2x3 atlas.
 
     ``pvenvmapFace(vec3 d) -> int`` (the face ``d`` falls on),
-    ``pvenvmapFaceUV(vec3 d, int face) -> vec2`` and
-    ``pvenvmapCubeMap(vec3 d) -> vec2`` (atlas coordinates), with the face
-    tables ``pvenvmapForward``, ``pvenvmapRight`` and ``pvenvmapUp``.
+    ``pvenvmapFaceUV(vec3 d, int face) -> vec2``,
+    ``pvenvmapFaceDepthUV(vec3 d, out vec2 uv) -> float`` (the depth along the face's
+    axis, and the coordinates) and ``pvenvmapCubeMap(vec3 d) -> vec2`` (atlas
+    coordinates, without indexed tables), with the face tables ``pvenvmapForward``,
+    ``pvenvmapRight`` and ``pvenvmapUp``.
     Generated from :func:`pvenvmap.geometry.cube.face_frames` so that the
     shader and the numpy reference (:func:`pvenvmap.geometry.cube.direction_to_atlas`)
     share one definition of the faces.
@@ -69,49 +71,53 @@ vec2 pvenvmapFaceUV(vec3 d, int face)
   vec2 local = 0.5 + 0.5 * ab / pvenvmapScale;
   return vec2((float(face % 3) + local.x) / 3.0, (float(face / 3) + local.y) / 2.0);
 }}
+{_unrolled_lookup(frames, slot)}
 vec2 pvenvmapCubeMap(vec3 d)
 {{
-  return pvenvmapFaceUV(d, pvenvmapFace(d));
-}}
-{_unrolled_lookup(frames, slot)}"""
+  vec2 uv;
+  pvenvmapFaceDepthUV(d, uv);
+  return uv;
+}}"""
 
 
 def _unrolled_lookup(frames: Sequence[FaceFrame], slot: dict) -> str:
     """``pvenvmapFaceDepthUV(vec3 d, out vec2 uv) -> float``: the depth of ``d`` along its
-    face's axis and its atlas coordinates, with each face's vectors written out as
-    constants (no indexed arrays: llvmpipe runs a search loop over this several
-    times faster)."""
+    face's axis and its atlas coordinates.
+
+    Each face's vectors are written out as constants and the face's are picked by
+    selects, without branches: indexed arrays made llvmpipe's search loop several times
+    slower, and a branch per face ran every face's code (a software rasterizer executes
+    a branch whenever any pixel of its block takes it; selects cut the search's cost by
+    about a fifth)."""
 
     def vec(v):
         return "vec3({:.1f}, {:.1f}, {:.1f})".format(*v)
 
-    def branch(i):
-        f = frames[i]
-        column, row = i % 3, i // 3
+    def pick(attribute):
+        def of(axis, positive):
+            f = frames[slot[(axis, positive)]]
+            if attribute == "cell":
+                i = slot[(axis, positive)]
+                return f"vec2({i % 3}.0, {i // 3}.0)"
+            return vec(getattr(f, attribute))
+
         return (
-            f"{{ float depth = dot(d, {vec(f.forward)});"
-            f" vec2 local = 0.5 + 0.5 * vec2(dot(d, {vec(f.right)}), dot(d, {vec(f.up)}))"
-            f" / (depth * pvenvmapScale);"
-            f" uv = vec2(({column}.0 + local.x) / 3.0, ({row}.0 + local.y) / 2.0);"
-            f" return depth; }}"
+            f"(zMajor ? (d.z > 0.0 ? {of(2, True)} : {of(2, False)})"
+            f" : xMajor ? (d.x > 0.0 ? {of(0, True)} : {of(0, False)})"
+            f" : (d.y > 0.0 ? {of(1, True)} : {of(1, False)}))"
         )
 
     return f"""
 float pvenvmapFaceDepthUV(vec3 d, out vec2 uv)
 {{
   vec3 a = abs(d);
-  if (a.z >= a.x && a.z >= a.y)
-  {{
-    if (d.z > 0.0) {branch(slot[(2, True)])}
-    {branch(slot[(2, False)])}
-  }}
-  if (a.x >= a.y)
-  {{
-    if (d.x > 0.0) {branch(slot[(0, True)])}
-    {branch(slot[(0, False)])}
-  }}
-  if (d.y > 0.0) {branch(slot[(1, True)])}
-  {branch(slot[(1, False)])}
+  bool zMajor = a.z >= a.x && a.z >= a.y;
+  bool xMajor = a.x >= a.y;
+  float depth = dot(d, {pick("forward")});
+  vec2 local = 0.5 + 0.5 * vec2(dot(d, {pick("right")}), dot(d, {pick("up")}))
+                     / (depth * pvenvmapScale);
+  uv = ({pick("cell")} + local) / vec2(3.0, 2.0);
+  return depth;
 }}
 """
 

@@ -137,8 +137,8 @@ bool pvenvmapBisect(sampler2D distances, float far, vec3 origin, vec3 r, bool fo
   return false;
 }}
 vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours,
-                   sampler2D selfDistances, vec3 origin, vec3 r, bool withSelf,
-                   out bool selfHit, out bool hidden, out vec3 hitPoint, out vec3 hitNormal)
+                   sampler2D selfDistances, vec3 origin, vec3 r, out bool selfHit,
+                   out bool hidden, out vec3 hitPoint, out vec3 hitNormal)
 {{
   vec2 uv;
   selfHit = false;
@@ -149,10 +149,14 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
   // and normals) when it is concave.  A ray that starts behind that layer
   // (the outside of a bowl, seen from its centre) only meets it once it has
   // come out in front.
-  float previousSelf = withSelf ? pvenvmapGap(selfDistances, pvenvmapSelfFar, origin, uv) : -1e30;
+#if PVENVMAP_SELF_LAYER == 1
+  float previousSelf = pvenvmapGap(selfDistances, pvenvmapSelfFar, origin, uv);
   // "In front" must be clearly so: on the reflector's own surface the
   // nearest-sampled layer is as likely a texel in front as behind.
   bool selfArmed = previousSelf < -{ARM_MARGIN} * length(origin);
+#else
+  float previousSelf = -1e30;
+#endif
   int crossed = 0;  // 1: the environment, 2: the reflector itself
   bool jumped = false, leftSelf = false;
   float jumpLo = 0.0, jumpHi = 0.0, jumpGap = 0.0, rimLo = 0.0, rimHi = 0.0, rimGap = 0.0;
@@ -165,7 +169,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
     {{
       float s = 0.995 * float(i) / {float(LINEAR_STEPS)};
       t = pvenvmapSearch * s / (1.0 - s);
-      if (withSelf)
+#if PVENVMAP_SELF_LAYER == 1
       {{
         gap = pvenvmapGap(selfDistances, pvenvmapSelfFar, origin + t * r, uv);
         if (selfArmed && gap >= 0.0) {{ crossed = 2; break; }}
@@ -181,6 +185,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
         selfArmed = selfArmed || gap < -{ARM_MARGIN} * length(origin + t * r);
         previousSelf = gap;
       }}
+#endif
       gap = pvenvmapGap(distances, pvenvmapFar, origin + t * r, uv);
       if (gap >= 0.0) {{ crossed = 1; break; }}
       if (!jumped && previousGap > previousT - t && gap < previousGap - (t - previousT))
@@ -199,12 +204,14 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
   }}
   // Bisect the intervals the loop recorded, the reflector's own rim first.
   float tFound, gapFound;
+#if PVENVMAP_SELF_LAYER == 1
   if (leftSelf && crossed != 2
       && pvenvmapBisect(selfDistances, pvenvmapSelfFar, origin, r, false, rimLo, rimHi, rimGap,
                         tFound, gapFound))
   {{
     previousT = rimLo; previousSelf = rimGap; t = tFound; gap = gapFound; crossed = 2;
   }}
+#endif
   if (jumped && crossed != 2
       && pvenvmapBisect(distances, pvenvmapFar, origin, r, true, jumpLo, jumpHi, jumpGap,
                         tFound, gapFound))
@@ -212,6 +219,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
     // a crossing before the one found, or instead of none
     previousT = jumpLo; previousGap = jumpGap; t = tFound; gap = gapFound; crossed = 1;
   }}
+#if PVENVMAP_SELF_LAYER == 1
   if (crossed == 2)
   {{
     float selfMid, selfBeyond;
@@ -227,6 +235,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
     }}
     return texture(colours, pvenvmapCubeMap(r)).rgb;
   }}
+#endif
   if (crossed == 1)
   {{
     float gapMid, beyond;
@@ -253,25 +262,33 @@ vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfCol
 {{
   bool selfHit, hidden;
   vec3 hit, n, colour = vec3(0.0);
-  // Constant: without the layer the compiler drops its code altogether.
-  bool withSelf = PVENVMAP_SELF_LAYER == 1;
+  // Layers not captured are compiled out with the preprocessor: left to the compiler's
+  // constant folding, the self layer's code still ran (and cost a quarter of the search)
+  // on llvmpipe, which executes branches no lane takes.
+#if PVENVMAP_SELF_LAYER == 1
   for (int bounce = 0; bounce < {BOUNCES}; ++bounce)
   {{
     colour = pvenvmapTrace(colours, distances, selfColours, selfDistances, origin, r,
-                           withSelf, selfHit, hidden, hit, n);
+                           selfHit, hidden, hit, n);
     if (hidden || !selfHit) break;
     // The ray met the reflector itself: bounce off the normal the layer holds.
     r = reflect(r, n);
     origin = hit + pvenvmapBias * sign(dot(r, n)) * n;
   }}
   if (selfHit) return vec3(0.0);  // out of bounces, as a chain of mirrors fades
+#else
+  colour = pvenvmapTrace(colours, distances, selfColours, selfDistances, origin, r,
+                         selfHit, hidden, hit, n);
+#endif
+#if PVENVMAP_BACK_LAYER == 1
   // Behind a near object: the background layer, searched once, outside the loop.
   vec3 behind;
-  if (hidden && PVENVMAP_BACK_LAYER == 1
+  if (hidden
       && pvenvmapTraceBack(distances, backColours, backDistances, shellDistances, hit, r, behind))
   {{
     return behind;
   }}
+#endif
   return colour;
 }}
 """
