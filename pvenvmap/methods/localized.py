@@ -318,8 +318,10 @@ class LocalizedMethod(CubeMapMethod):
             self._reinstall()
 
     def before_other_view(self) -> None:
-        # another reflection's capture draws this one with its own camera: not the cache's
-        self._use("search")
+        # another reflection's capture draws this one with its own camera, and the plain
+        # cube-map lookup: as close to the truth there as the search ("two", 256 px: 17.7
+        # against 17.6 dB) at a fraction of its cost in every face of every other capture
+        self._use("quick")
 
     def _reinstall(self) -> None:
         """The shader again, for the layers captured now and the program in use."""
@@ -361,11 +363,12 @@ class LocalizedMethod(CubeMapMethod):
         if self.options.decimate:
             far = self._back_proxies.select(far, job.centroid, size)
         layers = (
-            (far, self.back_capture, self.back_distance),
-            (shells, self.shell_capture, self.shell_distance),
+            (far, self.back_capture, self.back_distance, job.before_view),
+            # stand-ins only: no other reflector's lookup to turn to the face cameras
+            (shells, self.shell_capture, self.shell_distance, None),
         )
         fars = []
-        for props, capture, distance in layers:
+        for props, capture, distance, before_face in layers:
             if not props:
                 distance.target.ensure_size(1, 1)
                 distance.target.clear((1.0, 1.0, 1.0))
@@ -381,7 +384,7 @@ class LocalizedMethod(CubeMapMethod):
                 face_size=size,
                 scale=scale,
                 clip=clip,
-                before_face=job.before_view,
+                before_face=before_face,
                 environment=job.environment,
             )
             distance.run(capture.atlas, *clip)

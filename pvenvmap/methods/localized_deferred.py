@@ -17,7 +17,8 @@ one the search in the surface's own program gives there.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+import weakref
+from typing import TYPE_CHECKING, ClassVar
 
 from ..render.distance_pass import DECODE_GLSL
 from ..render.framebuffers import QuadPass, RenderTarget
@@ -90,6 +91,13 @@ void main()
 """
 
 
+def _forget(window_key: str, user: int) -> None:
+    rays, users = DeferredSearch._shared.get(window_key, (None, set()))
+    users.discard(user)
+    if rays is not None and not users:
+        del DeferredSearch._shared[window_key]
+
+
 class DeferredSearch:
     """The rays of one reflector's pixels, and the pass that searches them.
 
@@ -98,10 +106,24 @@ class DeferredSearch:
     render_window : vtkOpenGLRenderWindow
     """
 
+    # One window-sized pair of float textures per window, whatever its reflectors: each
+    # draws its rays and searches them before the next does (sixteen mirrors at 1920x1080
+    # would otherwise hold 1.1 GB of them).  Window address -> (target, its users).
+    _shared: ClassVar[dict[str, tuple[RenderTarget, set[int]]]] = {}
+
     def __init__(self, render_window: vtkRenderWindow) -> None:
         self._window = render_window
-        # colour 0: ray start (xyz, alpha 1 where covered); colour 1: direction
-        self.rays = RenderTarget(render_window, colours=2, floats=True)
+        self._window_key = render_window.__this__
+        rays, users = self._shared.get(self._window_key, (None, set()))
+        if rays is None:
+            # colour 0: ray start (xyz, alpha 1 where covered); colour 1: direction
+            rays = RenderTarget(render_window, colours=2, floats=True)
+            self._shared[self._window_key] = (rays, users)
+        users.add(id(self))
+        # A search dropped without release() (its plotter never closed) must not keep the
+        # window's rays, and the window with them, for the session.
+        weakref.finalize(self, _forget, self._window_key, id(self))
+        self.rays = rays
         self._passes: dict[tuple[bool, bool], QuadPass] = {}
         self.searches = 0
 
@@ -154,8 +176,13 @@ class DeferredSearch:
         self.searches += 1
 
     def release(self) -> None:
-        """Free the rays and the passes' vertex arrays."""
+        """Free the passes' vertex arrays, and the rays once no reflector of the window
+        uses them."""
         for quad in self._passes.values():
             quad.release()
         self._passes = {}
-        self.rays.release()
+        rays, users = self._shared.get(self._window_key, (None, set()))
+        users.discard(id(self))
+        if rays is not None and not users:
+            rays.release()
+            del self._shared[self._window_key]

@@ -304,6 +304,60 @@ def redraw_key(prop: vtkProp3D) -> tuple:
     )
 
 
+FAR_SIDE_CELLS = 2_000_000
+"""The most triangles the far-side surfaces kept between calls hold together."""
+
+_far_side_surfaces: dict[tuple, pv.PolyData | None] = {}  # oldest first
+
+
+def far_side_surface(actor: vtkActor) -> pv.PolyData | None:
+    """``actor``'s triangulated surface in world space, shared by the reflectors near it.
+
+    Every reflector near an actor needs its far side (sixteen mirror spheres on a floor
+    built the floor's 16 times on their first frame, 0.23 s); the surfaces are kept, by the
+    actor's :func:`change_key`, up to :data:`FAR_SIDE_CELLS` triangles (the oldest go
+    first).  Copies of the actor's data only: nothing of the actor itself is held.
+
+    Returns
+    -------
+    pyvista.PolyData or None
+        None when the actor draws no single data set with cells.
+    """
+    key = (_address(actor), *change_key(actor))
+    if key in _far_side_surfaces:
+        surface = _far_side_surfaces.pop(key)
+        _far_side_surfaces[key] = surface  # the most recently used
+        return surface
+    surface = _world_triangles(actor)
+    _far_side_surfaces[key] = surface
+    total = sum(s.n_cells for s in _far_side_surfaces.values() if s is not None)
+    while total > FAR_SIDE_CELLS and len(_far_side_surfaces) > 1:
+        oldest = next(iter(_far_side_surfaces))
+        dropped = _far_side_surfaces.pop(oldest)
+        total -= dropped.n_cells if dropped is not None else 0
+    return surface
+
+
+def _world_triangles(actor: vtkActor) -> pv.PolyData | None:
+    # The mapper's current input, not mapper_input(): as in change_key.
+    mapper = actor.GetMapper()
+    data = mapper.GetInputDataObject(0, 0) if mapper is not None else None
+    if data is None or not data.IsA("vtkDataSet") or data.GetNumberOfCells() == 0:
+        return None
+    # A deep copy: filters fed the data set itself, or a shallow copy of it sharing its
+    # arrays, touch its modification time (and so would recapture every map showing it).
+    source = data.NewInstance()
+    source.DeepCopy(data)
+    surface = pv.wrap(source)
+    if not isinstance(surface, pv.PolyData):
+        surface = surface.extract_surface(algorithm="dataset_surface")
+    surface = surface.triangulate()  # strips too
+    if surface.n_cells == 0:
+        return None
+    surface = pv.PolyData(surface.points, faces=surface.faces)
+    return surface.transform(matrix_to_numpy(actor.GetMatrix()), inplace=False)
+
+
 def far_side_actor(actor: vtkActor) -> vtkActor | None:
     """A depth-only stand-in for ``actor``: its surface in world space, front faces culled.
 
@@ -322,24 +376,11 @@ def far_side_actor(actor: vtkActor) -> vtkActor | None:
     """
     from . import vtk_classes as vtk
 
-    # The mapper's current input, not mapper_input(): as in change_key.
-    mapper = actor.GetMapper()
-    data = mapper.GetInputDataObject(0, 0) if mapper is not None else None
-    if data is None or not data.IsA("vtkDataSet") or data.GetNumberOfCells() == 0:
+    surface = far_side_surface(actor)
+    if surface is None:
         return None
-    # A deep copy: filters fed the data set itself, or a shallow copy of it sharing its
-    # arrays, touch its modification time (and so would recapture every map showing it).
-    source = data.NewInstance()
-    source.DeepCopy(data)
-    surface = pv.wrap(source)
-    if not isinstance(surface, pv.PolyData):
-        surface = surface.extract_surface(algorithm="dataset_surface")
-    surface = surface.triangulate()  # strips too
-    if surface.n_cells == 0:
-        return None
-    surface = pv.PolyData(surface.points, faces=surface.faces)
     mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputData(surface.transform(matrix_to_numpy(actor.GetMatrix()), inplace=False))
+    mapper.SetInputData(surface)
     mapper.ScalarVisibilityOff()
     stand_in = vtk.vtkActor()
     stand_in.SetMapper(mapper)

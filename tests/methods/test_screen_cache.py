@@ -211,3 +211,22 @@ def test_a_moved_reflector_is_searched_where_it_is_now(monkeypatch):
     image, draws = moved()
     assert draws == 2
     assert np.mean(np.abs(image - expected).max(axis=2) > 2) < 0.01
+
+
+def test_a_windows_reflectors_share_one_pair_of_ray_textures():
+    """Each reflector draws its rays and searches them before the next: one window-sized
+    pair of float textures serves them all, freed with the last."""
+    from pvenvmap.methods.localized_deferred import DeferredSearch
+
+    pl, reflection, _ = _scene(second=True)
+    pl.screenshot()
+    other = next(r for r in pl.reflections if r is not reflection)
+    assert other.method.name == "localized"
+    assert reflection.method.deferred.rays is other.method.deferred.rays
+    key = pl.render_window.__this__
+    assert DeferredSearch._shared[key][0].size == tuple(pl.render_window.GetActualSize())
+    pl.reflections.remove(other.actor)
+    assert key in DeferredSearch._shared
+    pl.render()
+    pl.close()
+    assert key not in DeferredSearch._shared
