@@ -150,9 +150,9 @@ def test_any_change_searches_again_and_matches_a_fresh_plotter():
     pl.close()
 
 
-def test_another_reflectors_capture_sees_this_one_searched_not_read_back():
+def test_another_reflectors_capture_sees_this_one_looked_up_not_read_back():
     """Another reflector's faces draw this one with their cameras: the cache's pixels are
-    not theirs, so the search program is back before they draw."""
+    not theirs, so its plain cube-map lookup is in place before they draw."""
     pl, reflection, ball = _scene(second=True)
     pl.screenshot()
     pl.render()
