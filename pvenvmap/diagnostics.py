@@ -155,7 +155,7 @@ class SceneChecks:
 
     def check_shape(self, *, warn: bool = True) -> None:
         """Measure how much the reflector sees itself; warn if it is concave (and ``warn``)."""
-        surface = actor_data.world_surface(self.actor)
+        surface = actor_data.world_surface(self.actor, triangulate=False)
         # Cast about the reflector's own centre: far from the origin, world
         # coordinates leave too few digits for the rays' start offset.
         centre = np.asarray(surface.center)

@@ -112,18 +112,19 @@ def self_visibility(
 
 
 def is_closed(triangles: ArrayLike) -> bool:
-    """Whether every edge of a triangle mesh is shared by exactly two of its triangles.
+    """Whether every edge of a mesh of triangles (or of any polygons of one size) is shared
+    by exactly two of its faces.
 
-    Each edge is hashed (its two point ids, in order) and the hashes of all three edges of
-    every triangle are XORed together: an edge met twice cancels, so the XOR is 0 when no
+    Each edge is hashed (its two point ids, in order) and the hashes of all the edges of
+    every face are XORed together: an edge met twice cancels, so the XOR is 0 when no
     edge is open (met once) or non-manifold (three times), as ``vtkFeatureEdges`` counts
     them, at a third of its cost (a million triangles: 0.1 s).  A wrong "closed" needs the
     hashes of the unmatched edges to cancel by chance: about 2**-64.
 
     Parameters
     ----------
-    triangles : (t, 3) int
-        Point ids.
+    triangles : (t, k) int
+        Point ids, ``k`` per face (3 for triangles, 4 for quads).
 
     Returns
     -------
@@ -138,9 +139,12 @@ def is_closed(triangles: ArrayLike) -> bool:
     >>> is_closed(tetrahedron), is_closed(tetrahedron[:3])
     (True, False)
     """
-    t = np.asarray(triangles, dtype=np.uint64).reshape(-1, 3)
+    faces = np.asarray(triangles, dtype=np.uint64)
+    corners = faces.shape[-1] if faces.ndim == 2 and faces.size else 3
+    t = faces.reshape(-1, corners)
     total = 0
-    for first, second in ((0, 1), (1, 2), (2, 0)):
+    for first in range(corners):
+        second = (first + 1) % corners
         a, b = t[:, first], t[:, second]
         # one 64-bit key per edge (point ids below 2**32), mixed so that keys cannot cancel
         key = np.minimum(a, b)

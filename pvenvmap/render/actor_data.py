@@ -129,18 +129,20 @@ POINT_IDS = "pvenvmap_point_ids"
 CELL_IDS = "pvenvmap_cell_ids"
 
 
-def world_surface(actor: vtkActor) -> pv.PolyData:
+def world_surface(actor: vtkActor, *, triangulate: bool = True) -> pv.PolyData:
     """The actor's triangulated surface in world coordinates, with point normals.
 
     The point and cell arrays :data:`POINT_IDS` and :data:`CELL_IDS` give each
-    output point and triangle's index in the mapper's input.
+    output point and triangle's index in the mapper's input.  With ``triangulate``
+    False, a surface of polygons all of one size (a structured grid's quads) is kept as
+    it is (triangulating half a million quads cost 0.05 s of the shape check).
     """
     mesh = pv.wrap(mapper_input(actor)).copy()
     mesh.point_data[POINT_IDS] = np.arange(mesh.n_points)
     mesh.cell_data[CELL_IDS] = np.arange(mesh.n_cells)
     if not isinstance(mesh, pv.PolyData):
         mesh = mesh.extract_surface(algorithm="dataset_surface")
-    if not mesh.is_all_triangles:
+    if not mesh.is_all_triangles and (triangulate or not _one_polygon_size(mesh)):
         mesh = mesh.triangulate()
     if "Normals" not in mesh.point_data:
         given = mesh.GetPointData().GetNormals()
@@ -152,6 +154,14 @@ def world_surface(actor: vtkActor) -> pv.PolyData:
                 cell_normals=False, split_vertices=False, auto_orient_normals=False
             )
     return mesh.transform(matrix_to_numpy(actor.GetMatrix()), inplace=False)
+
+
+def _one_polygon_size(mesh: pv.PolyData) -> bool:
+    """Whether the mesh holds polygons only, all with the same number of points."""
+    if mesh.n_verts or mesh.n_lines or mesh.n_strips or not mesh.GetNumberOfPolys():
+        return False
+    offsets = vtk_to_numpy(mesh.GetPolys().GetOffsetsArray())
+    return bool(np.all(np.diff(offsets) == offsets[1] - offsets[0]))
 
 
 def ray_caster(surface: pv.PolyData):

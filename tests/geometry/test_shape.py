@@ -53,3 +53,18 @@ def test_the_plane_fit_agrees_with_the_svd(n, seed, bump):
     assert np.allclose(center, points.mean(axis=0))
     assert abs(abs(normal @ reference) - 1.0) < 1e-6
     assert abs(deviation - np.max(np.abs(centred @ reference)) / extent) < 1e-6
+
+
+def test_a_quad_mesh_is_closed_as_its_triangles_are():
+    """The shape check keeps a structured surface's quads: their edges count as the
+    triangles' outer edges do."""
+    import pyvista as pv
+
+    cube = pv.Cube()  # six quads
+    quads = cube.regular_faces
+    assert quads.shape == (6, 4)
+    assert shape.is_closed(quads) and shape.is_closed(cube.triangulate().regular_faces)
+    assert not shape.is_closed(quads[:5])
+    assert not shape.is_closed(cube.triangulate().regular_faces[:11])
+    grid = pv.Plane(i_resolution=5, j_resolution=4)  # open
+    assert not shape.is_closed(grid.regular_faces)
