@@ -19,7 +19,7 @@ import pyvista as pv
 from pyvista.plotting.plotter import BasePlotter
 from pyvista.plotting.renderer import Renderer
 
-from . import diagnostics
+from . import budget, diagnostics, interaction
 from .options import ReflectionOptions, parse_options
 from .reflector import DynamicReflection
 from .render.actor_data import eye_to_world, surface_problem
@@ -76,7 +76,33 @@ class Reflections:
         # Reflectors taken out with remove_actor, held weakly with their options: the same
         # actor added back (a Qt app toggling it) is a mirror again.
         self._dormant: dict[int, tuple[weakref.ref, ReflectionOptions]] = {}
+        self._interactive_faces: int | None = budget.DEFAULT_INTERACTIVE_FACES
         _REGISTRIES.add(self)
+
+    @property
+    def interactive_faces(self) -> int | None:
+        """Faces all of the plotter's reflections may capture together in one interactive
+        frame (a mouse drag under way), the largest reflectors on screen that changed
+        first; a map whose update does not fit shows its last complete map until it does,
+        and the first still frame after the interaction captures the rest.  ``None``: no
+        limit; ``0``: no capture until the interaction ends.  Default
+        :data:`pvenvmap.budget.DEFAULT_INTERACTIVE_FACES` (:mod:`pvenvmap.budget`).
+
+        Examples
+        --------
+        >>> import pyvista as pv
+        >>> import pvenvmap
+        >>> pl = pv.Plotter(off_screen=True)
+        >>> pl.reflections.interactive_faces
+        2
+        >>> pl.reflections.interactive_faces = 6  # one whole map per interactive frame
+        >>> pl.close()
+        """
+        return self._interactive_faces
+
+    @interactive_faces.setter
+    def interactive_faces(self, value: int | None) -> None:
+        self._interactive_faces = budget.check_faces(value)
 
     def add(
         self, actor: vtkActor, options: Any = True, *, renderer: vtkRenderer | None = None
@@ -179,9 +205,18 @@ class Reflections:
             reflection.prepare()
         failed: dict[int, str] = {}
         prop_keys: dict = {}  # the frame's key of each prop, made once for all reflections
+        frame_budget = budget.FaceBudget(None)
+        if interaction.interactive(renderer.GetRenderWindow()):
+            frame_budget = budget.FaceBudget(self._interactive_faces)
+            order = budget.serving_order(
+                [r.screen_diameter() for r in mine], [r.frames_waited for r in mine]
+            )
+            mine = [mine[i] for i in order]
         for reflection in mine:
             _guarded(
-                failed, reflection, lambda r=reflection: r.on_render(mine, prop_keys=prop_keys)
+                failed,
+                reflection,
+                lambda r=reflection: r.on_render(mine, prop_keys=prop_keys, budget=frame_budget),
             )
             # It may have changed itself (a method switch): those after it read it anew,
             # as those before it read it as it was, which is what each read without sharing.

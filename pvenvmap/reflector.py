@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from . import interaction, methods
+from .budget import FaceBudget
 from .diagnostics import SceneChecks
 from .geometry import sizing
 from .methods import auto
@@ -126,6 +127,9 @@ class DynamicReflection:
         self._points_key = None
         self._points_problem: str | None = None
         self.captured_this_frame = False
+        self.waiting_for_budget = 0  # faces an interactive budget left for later frames
+        self.frames_waited = 0  # frames its changed map has waited for the budget
+        self._sliced_by_budget = False  # its pending faces are what a budget left
         self._interactive = False
         self._others: list[DynamicReflection] = []
         self.checks.warn_shape()
@@ -164,6 +168,11 @@ class DynamicReflection:
                 "; an interaction is under way: the last map is drawn without recapturing "
                 "for the camera's lights, and without the search, until the still frame"
             )
+            if self.waiting_for_budget:
+                reason += (
+                    f"; {self.waiting_for_budget} of its faces wait for the window's "
+                    "interactive budget (plotter.reflections.interactive_faces)"
+                )
         return reason
 
     def _install(self, method_class: type[Method], data: vtkDataSet) -> Method:
@@ -312,7 +321,9 @@ class DynamicReflection:
             return self._requested
         return self._requested or key != self._key
 
-    def on_render(self, others=(), prop_keys: dict | None = None) -> None:
+    def on_render(
+        self, others=(), prop_keys: dict | None = None, budget: FaceBudget | None = None
+    ) -> None:
         """Bring the map up to date for the frame about to be drawn.
 
         Parameters
@@ -324,9 +335,13 @@ class DynamicReflection:
             The frame's ``actor_data.redraw_key`` of each prop, by address, shared by the
             renderer's reflections (each would otherwise compute every prop's again).
             Filled here as needed.
+        budget : pvenvmap.budget.FaceBudget, optional
+            The faces the window's reflections may still capture this frame (an
+            interactive frame's, :mod:`pvenvmap.budget`); None: no limit.
         """
         self._others = [o for o in others if o is not self]
         self.captured_this_frame = False
+        self.waiting_for_budget = 0  # faces an interactive budget left for later frames
         self._interactive = interaction.interactive(self.window)
         eye_to_world = actor_data.eye_to_world(self.renderer)
         data = actor_data.mapper_input(self.actor)
@@ -346,6 +361,12 @@ class DynamicReflection:
         self.method.scene_lights = lights  # a PBR material's highlights
         self._backdrop_key = self.backdrop.update(self.renderer, props)
         key = self._scene_key(lights, eye_to_world, face_size)
+        if self._sliced_by_budget and not self._interactive:
+            # The first still frame after a drag: what the budget left is captured anew,
+            # whole, for the scene as it is now (finishing the drag's update would show a
+            # map of an older scene until the next frame).
+            self._pending_views, self._key, self._sliced_by_budget = [], None, False
+            self._requested = self._requested or self.options.update in ("once", "manual")
         if not self._pending_views and self._wants_capture(key):
             if key != self._checked_key:  # "always" recaptures; the checks need not repeat
                 self._checked_key = key
@@ -356,7 +377,7 @@ class DynamicReflection:
             self._requested = False
             self._key = key
         if self._pending_views:
-            self._capture_some(props, lights, face_size)
+            self._capture_some(props, lights, face_size, budget)
         self.face_view(eye_to_world)
 
     def _check_points(self, data: vtkDataSet) -> None:
@@ -370,11 +391,22 @@ class DynamicReflection:
             raise ValueError(self._points_problem)
 
     def _capture_some(
-        self, props: Sequence[vtkProp3D], lights: Sequence[vtkLight], face_size: int
+        self,
+        props: Sequence[vtkProp3D],
+        lights: Sequence[vtkLight],
+        face_size: int,
+        budget: FaceBudget | None = None,
     ) -> None:
         # Time slicing spreads the updates of a map that is already shown;
         # until the first one is complete there is none to show.
         count = self.options.faces_per_frame if self.captures else self.method.views
+        if self.captures and budget is not None:
+            count = budget.take(min(count, len(self._pending_views)))
+        if count == 0:
+            self.waiting_for_budget = len(self._pending_views)
+            self._sliced_by_budget = True
+            self.frames_waited += 1
+            return  # the last complete map stays until the budget reaches this one
         views, self._pending_views = self._pending_views[:count], self._pending_views[count:]
         if self.method.resized(face_size):
             views = list(range(self.method.views))  # a new size invalidates every view
@@ -382,7 +414,12 @@ class DynamicReflection:
         job = self._job(props, lights, face_size)
         self.captured_this_frame = True
         self.method.render_views(job, views)
+        if budget is not None and budget.limited:
+            self.waiting_for_budget = len(self._pending_views)  # what the budget left
+            self._sliced_by_budget = bool(self._pending_views)
+        self.frames_waited += 1
         if not self._pending_views:
+            self.frames_waited = 0
             self.method.finish(job)  # may render more views (localized's layers)
             self._map_frame = self._pending_frame
             self.captures += 1

@@ -179,7 +179,7 @@ def test_an_error_while_rendering_is_reported_once_and_the_reflection_recovers(m
     reflection = pl.reflections[actor]
     working = pvenvmap.DynamicReflection.on_render
 
-    def broken(self, others=(), prop_keys=None):
+    def broken(self, others=(), prop_keys=None, budget=None):
         raise RuntimeError("capture failed")
 
     monkeypatch.setattr(pvenvmap.DynamicReflection, "on_render", broken)

@@ -238,6 +238,12 @@ class CubeCapture:
         camera.SetViewUp(*frame.up)
         camera.SetViewAngle(angle)
         camera.SetClippingRange(*clip)
+        # VTK re-sends a program's camera and light uniforms only once the camera's MTime
+        # passes the time they were last set: a face camera placed where it stood before,
+        # after the programs were drawn by other cameras (a time-sliced update's faces on
+        # other frames), drew with their uniforms (a face lit as another; measured: 576 of
+        # 76,800 pixels of a mirror wrong after a sliced drag, for good).
+        camera.Modified()
         return ren
 
     def release(self) -> None:
