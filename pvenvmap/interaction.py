@@ -10,7 +10,9 @@ draws interactive frames cheaply and a full "still render" after; so does pvenvm
   the camera, so an orbit changes the environment's shading), its turning backdrop, or, for
   the seed's sphere map, the camera's orientation (the lookup turns the old map to the
   camera) is not recaptured while the interaction lasts, and its face size is kept;
-- ``localized`` draws the plain cube-map lookup of that map instead of its search.
+- ``localized`` draws the plain cube-map lookup of that map instead of its search;
+- a map whose scene did change recaptures within the window's budget of faces per
+  interactive frame (:mod:`pvenvmap.budget`), the largest reflectors first.
 
 The first still frame after the interaction recaptures what changed and searches again: it
 is the picture a fresh plotter draws at that camera.  Frames a script draws (screenshots,
