@@ -21,7 +21,9 @@ so that drift in the machine's speed hits all of them alike.  Reported:
 - ``import_seconds``, ``first_frame_ratio``: cold start.
 - ``default_still_over_plain``, ``default_drag_over_plain``,
   ``default_orbit_over_spheremap``: the default on the frames users draw
-  (:mod:`pvenvmap.tools.frame_kinds`).
+  (:mod:`pvenvmap.tools.frame_kinds`); ``default_16_first_frame_over_spheremap`` and
+  ``default_16_drag_over_plain``: sixteen of them (:mod:`pvenvmap.tools.many_reflectors`,
+  not in the quick run).
 """
 
 from __future__ import annotations
@@ -38,6 +40,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..diagnostics import quiet_accuracy_warnings
+from . import many_reflectors
 from .frame_kinds import default_ratios
 from .glossy_bench import glossy_ratios
 from .measure import frame_seconds, new_plotter
@@ -397,6 +400,8 @@ TARGETS = {
     "default_still_over_plain": 1.10,
     "default_drag_over_plain": 1.3,
     "default_orbit_over_spheremap": 1.5,
+    "default_16_first_frame_over_spheremap": 2.0,
+    "default_16_drag_over_plain": 2.0,
     "glossy_update_over_mirror": 1.3,
     "glossy_idle_over_mirror": 1.05,
 }
@@ -443,7 +448,7 @@ def main(*, quick: bool, output_dir: str, window=(640, 480)) -> int:
         mirrors = method_ratios(window=window)
         proxies = proxy_ratios()
         start = cold_start(repeats=15)
-        defaults = default_ratios()
+        defaults = {**default_ratios(), **many_reflectors.ratios()}
         glossy = glossy_ratios(window=window)
     results = {
         **frames,

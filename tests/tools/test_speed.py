@@ -211,3 +211,14 @@ def test_bench_and_chart_quick_runs_write_their_outputs(tmp_path):
 
 def test_pareto_front():
     assert chart.pareto_front([(1, 5), (2, 3), (3, 4), (0.5, 9)]) == [0, 1, 3]
+
+
+def test_the_sixteen_reflector_measurement_runs_in_its_own_process():
+    """``pvenvmap bench``'s sixteen mirrors (full run only): one variant's numbers."""
+    from pvenvmap.tools import many_reflectors
+
+    result = many_reflectors.run("spheremap")
+    assert set(result) == {"first_frame", "idle", "drag", "orbit"}
+    assert result["first_frame"] > 0.0
+    # sixteen spheremap mirrors recapture on a scripted orbit, and not while idle
+    assert result["orbit"] > 1.5 * result["idle"]
