@@ -19,7 +19,9 @@ that distance map:
 
 Distances are nearest-filtered, the background is a sentinel, and the start
 is lifted off the surface against self-hits.  The faces are captured in world
-orientation, so turning the camera needs no recapture.
+orientation, so turning the camera needs no recapture.  Each pixel's ray is searched
+once, in a pass of its own, and the main view reads the colours back
+(:mod:`pvenvmap.methods.localized_deferred`).
 """
 
 from __future__ import annotations

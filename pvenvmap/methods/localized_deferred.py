@@ -127,10 +127,6 @@ class DeferredSearch:
         self._passes: dict[tuple[bool, bool], QuadPass] = {}
         self.searches = 0
 
-    def ensure_size(self, width: int, height: int) -> None:
-        """Rays for a ``width`` x ``height`` window."""
-        self.rays.ensure_size(max(int(width), 1), max(int(height), 1))
-
     def search(
         self,
         destination: RenderTarget,

@@ -1,20 +1,20 @@
-"""The last frame's reflection colours, kept for frames where nothing changed.
+"""One reflector's reflection colours per window pixel, which the main view reads.
 
-A distance-corrected lookup (``method="localized"``) searches along every
-fragment's ray, and on a software rasterizer that search is most of a
-frame's cost; when neither the camera, the map nor the reflector changed it
-would find the same colours again.  :class:`ScreenCache` draws the
-reflector once, alone, with the search, into a window-sized texture of its
-reflection colours (alpha 1 where it covers a pixel centre); the main view
-then draws it with a program that reads its own pixel back
-(:data:`READ_GLSL`), which costs about what a plain surface costs.
+A distance-corrected lookup (``method="localized"``) searches along each ray, and on a
+software rasterizer that search is most of a frame's cost.  :class:`ScreenCache` holds a
+window-sized texture of the reflector's bare reflection colours (alpha 1 where it covers a
+pixel centre), filled by the search once per pixel
+(:mod:`pvenvmap.methods.localized_deferred`) whenever the camera, the map or the
+reflector changed; the main view draws the reflector with a program that reads its own
+pixel back (:data:`READ_GLSL`), which costs about what a plain surface costs, and frames
+where nothing changed search nothing.
 
-The cache is drawn with the main camera at the main renderer's viewport, so
-that a texel is the pixel ``gl_FragCoord`` names in the main pass, and the
-fragments of both passes interpolate the same values at the same pixel
-centres: where the cache holds a colour it is the colour the search would
-give.  A silhouette pixel the main view's multisampling covers but whose
-centre the cache missed takes a covered neighbour's colour.
+The reflector is drawn alone into the cache's renderer with the main camera at the main
+renderer's viewport, so that a texel is the pixel ``gl_FragCoord`` names in the main pass,
+and the fragments of both passes interpolate the same values at the same pixel centres:
+where the cache holds a colour it is the colour the search would give there.  A silhouette
+pixel the main view's multisampling covers but whose centre the cache missed takes a
+covered neighbour's colour.
 """
 
 from __future__ import annotations
