@@ -230,3 +230,30 @@ def test_a_windows_reflectors_share_one_pair_of_ray_textures():
     pl.render()
     pl.close()
     assert key not in DeferredSearch._shared
+
+
+def test_a_mirror_in_a_subplot_is_searched_where_its_viewport_is(monkeypatch):
+    """The rays and the search's rectangle follow the renderer's viewport, not the window's
+    (two mirrors, one per subplot, the right one's rays drawn after the left one's)."""
+
+    def subplots():
+        pl = pv.Plotter(off_screen=True, shape=(1, 2), window_size=(480, 240))
+        for column, colour in ((0, "red"), (1, "blue")):
+            pl.subplot(0, column)
+            pl.add_mesh(pv.Cube(center=(2.5, 0, 0)), color=colour)
+            pl.add_mesh(pv.Plane(center=(0, 0, -1.5), i_size=8, j_size=8), color="white")
+            pl.add_mesh(pv.Sphere(theta_resolution=60, phi_resolution=60), dynamic_reflection=True)
+            pl.camera_position = CAMERA
+        image = pl.screenshot().astype(int)
+        programs = [r.method.program for r in pl.reflections]
+        pl.close()
+        return image, programs
+
+    with monkeypatch.context() as patch:
+        patch.setattr(screen_cache, "can_cache", lambda actor: False)
+        expected, programs = subplots()
+        assert programs == ["search", "search"]
+    image, programs = subplots()
+    assert programs == ["cached", "cached"]
+    changed = np.abs(image - expected).max(axis=2) > 2
+    assert changed[:, :240].mean() < 0.01 and changed[:, 240:].mean() < 0.01
