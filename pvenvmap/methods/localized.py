@@ -223,6 +223,7 @@ class LocalizedMethod(CubeMapMethod):
         prop.SetTexture(SHELL_DISTANCE_TEXTURE, self.shell_distance.target.texture)
         # VTK declares a custom uniform only once it has a value.
         self._set_search_uniforms(np.zeros(3))
+        self._set_search_floats()
         prop.SetTexture(screen_cache.TEXTURE_NAME, self.screen.texture)
 
     def prepare(self, background) -> None:
@@ -248,6 +249,7 @@ class LocalizedMethod(CubeMapMethod):
         self._centre = np.asarray(job.centroid, dtype=float)
         bounds = np.asarray(self.actor.GetBounds(), dtype=float)
         self._radius = max(0.5 * float(np.linalg.norm(bounds[1::2] - bounds[0::2])), 1e-12)
+        self._set_search_floats()  # the self layer's start offset follows the radius
         # From inside a closed body (an airplane's fuselage) the layer would hold only the
         # inside of its walls, and rays from the outside meet it falsely: no layer there.
         self.self_layer = job.concave and not job.centre_enclosed
@@ -257,6 +259,7 @@ class LocalizedMethod(CubeMapMethod):
         if (self.self_layer, self.back_layer) != self._layers:
             self._layers = (self.self_layer, self.back_layer)
             self._reinstall()
+        self._set_search_floats()
 
     def _code_for(self, variant: ShaderVariant) -> list:
         self_layer, back_layer = self._layers
@@ -479,8 +482,14 @@ class LocalizedMethod(CubeMapMethod):
         )
 
     def _set_search_uniforms(self, eye_origin: np.ndarray) -> None:
+        """The one search uniform each camera has its own of (every face of every other
+        reflector's capture sets it: sixteen mirrors, 2,900 times a frame)."""
         uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
         uniforms.SetUniform3f("pvenvmapEyeOrigin", [float(v) for v in eye_origin])
+
+    def _set_search_floats(self) -> None:
+        """The search's other uniforms, which change only with a capture."""
+        uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
         # pvenvmapScale is the shaded methods' own uniform (surface_shader.set_uniforms)
         for name, value in zip(FLOATS[1:], self._search_floats()[1:], strict=True):
             uniforms.SetUniformf(name, value)
