@@ -8,7 +8,9 @@ a budget of faces per interactive frame (``plotter.reflections.interactive_faces
 reflectors largest on screen that changed are served first, a map whose update does not fit
 is time-sliced (it shows its last complete map until its faces are all captured), and the
 first still frame after the interaction captures whatever is left, at full quality.  Frames
-a script draws (screenshots, GIFs, movies) run at the still rate and are never limited.
+a script draws (screenshots, GIFs, movies) run at the still rate and are never limited, nor
+is a map only the camera it was made for can look up (``planar``'s mirrored view: an older
+one would be drawn out of register), which follows every frame as before.
 
 A face is a sixth of a map's update: at 640x480 one costs about a twentieth of a plain frame
 on llvmpipe (`pvenvmap bench`'s ``six_faces``), so the default of

@@ -400,7 +400,10 @@ class DynamicReflection:
         # Time slicing spreads the updates of a map that is already shown;
         # until the first one is complete there is none to show.
         count = self.options.faces_per_frame if self.captures else self.method.views
-        if self.captures and budget is not None:
+        # A map that only the camera it was made for can look up (planar's mirrored view)
+        # follows every frame: an older one would be drawn out of register.
+        follows_camera = self.view_dependent and not self.method.kept_while_turning
+        if self.captures and budget is not None and not follows_camera:
             count = budget.take(min(count, len(self._pending_views)))
         if count == 0:
             self.waiting_for_budget = len(self._pending_views)

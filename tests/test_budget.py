@@ -131,3 +131,24 @@ def test_no_reflector_waits_for_ever():
         waited = [0 if i == first else w + 1 for i, w in enumerate(waited)]
     assert all(count > 0 for count in served)
     assert served == sorted(served, reverse=True)
+
+
+def test_a_planar_mirror_follows_every_frame_whatever_the_budget():
+    """Its map is the camera's own mirrored view: an older one would be out of register."""
+    pl = pv.Plotter(off_screen=True, window_size=SIZE)
+    floor = pl.add_mesh(pv.Plane(i_size=8, j_size=8), dynamic_reflection=True)
+    ball = pl.add_mesh(pv.Sphere(radius=0.4, center=(0, 0, 1.0)), color="red")
+    pl.camera_position = CAMERA
+    pl.screenshot()
+    reflection = pl.reflections[floor]
+    assert reflection.method.name == "planar"
+    pl.reflections.interactive_faces = 0
+    pl.render_window.SetDesiredUpdateRate(15.0)
+    captures = reflection.captures
+    for i in range(3):
+        ball.position = (0.2 * (i + 1), 0.0, 0.0)
+        pl.camera.azimuth += 3.0
+        pl.render()
+    pl.render_window.SetDesiredUpdateRate(0.0001)
+    assert reflection.captures == captures + 3
+    pl.close()
