@@ -257,3 +257,27 @@ def test_a_mirror_in_a_subplot_is_searched_where_its_viewport_is(monkeypatch):
     assert programs == ["cached", "cached"]
     changed = np.abs(image - expected).max(axis=2) > 2
     assert changed[:, :240].mean() < 0.01 and changed[:, 240:].mean() < 0.01
+
+
+def test_a_resized_window_is_searched_at_its_new_size():
+    """The rays and the cache follow the window's size: a plotter resized between frames
+    draws what a fresh plotter of the new size draws."""
+    pl, reflection, _ = _scene()
+    pl.screenshot()
+    pl.window_size = (300, 360)
+    pl.render()
+    image = pl.screenshot().astype(int)
+    assert image.shape[:2] == (360, 300)
+    assert reflection.method.screen.target.size == (300, 360)
+    pl.close()
+    fresh = pv.Plotter(off_screen=True, window_size=(300, 360))
+    fresh.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
+    fresh.add_mesh(pv.Plane(center=(0, 0, -1.5), i_size=8, j_size=8), color="white")
+    fresh.add_mesh(pv.Sphere(center=(0, 2.5, 0), radius=0.5), color="blue")
+    fresh.add_mesh(
+        pv.Sphere(theta_resolution=60, phi_resolution=60), dynamic_reflection={"method": "localized"}
+    )
+    fresh.camera_position = CAMERA
+    expected = fresh.screenshot().astype(int)
+    fresh.close()
+    assert np.mean(np.abs(image - expected).max(axis=2) > 2) < 0.005
