@@ -236,12 +236,8 @@ class DynamicReflection:
         actor_data.mapper_input(self.actor)  # its pipeline brought up to date
         key = actor_data.change_key(self.actor)
         if key != self._radius_key:
-            offsets = actor_data.world_points(self.actor) - self.centroid()
-            self._radius_value = (
-                float(np.sqrt(np.max(np.einsum("ij,ij->i", offsets, offsets))))
-                if len(offsets)
-                else 0.0
-            )
+            points = actor_data.world_points(self.actor, copy=False)
+            self._radius_value = sizing.bounding_radius(points, self.centroid())
             self._radius_key = key
         return self._radius_value
 

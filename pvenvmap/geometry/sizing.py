@@ -308,3 +308,41 @@ def clipping_range(
     far = farthest * 1.01
     near = max(0.99 * nearest / math.sqrt(1.0 + 2.0 * scale**2), far * floor_ratio)
     return float(near), float(far)
+
+
+def bounding_radius(points: ArrayLike, centre: ArrayLike) -> float:
+    """The largest distance of a point from ``centre``.
+
+    Single-precision points are measured in single precision (a deforming million-point
+    reflector, on every frame: a float64 copy cost more than the rest), unless the centre
+    lies so far from the origin that its rounding would matter (then in double).
+
+    Parameters
+    ----------
+    points : (n, 3) float
+    centre : (3,) float
+
+    Returns
+    -------
+    float
+        0 for no points.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from pvenvmap.geometry.sizing import bounding_radius
+    >>> bounding_radius(np.array([[1e6, 0, 0], [1e6 + 2, 0, 0]], np.float32), (1e6 + 1, 0, 0))
+    1.0
+    """
+    p = np.asarray(points)
+    c = np.asarray(centre, dtype=float)
+    if len(p) == 0:
+        return 0.0
+    if p.dtype == np.float32:
+        offsets = p - c.astype(np.float32)
+        radius = float(np.sqrt(np.max(np.einsum("ij,ij->i", offsets, offsets))))
+        # the centre's rounding to single precision, against a thousandth of the radius
+        if 1e-7 * float(np.max(np.abs(c))) <= 1e-3 * radius:
+            return radius
+    offsets = p.astype(float) - c
+    return float(np.sqrt(np.max(np.einsum("ij,ij->i", offsets, offsets))))

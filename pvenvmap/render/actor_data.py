@@ -116,7 +116,14 @@ def surface_problem(data: vtkDataSet) -> str | None:
         )
     if points and hasattr(data, "GetPoints") and data.GetPoints() is not None:
         coordinates = vtk_to_numpy(data.GetPoints().GetData())
-        bad = int(np.count_nonzero(~np.isfinite(coordinates).all(axis=1)))
+        # One float64 sum is finite exactly when every coordinate is (a nan or an inf
+        # carries through it; double points summing past the range are counted below):
+        # a deforming million-point mesh is checked on every frame.
+        with np.errstate(over="ignore", invalid="ignore"):
+            total = np.add.reduce(coordinates, axis=None, dtype=np.float64)
+        bad = 0
+        if not np.isfinite(total):
+            bad = int(np.count_nonzero(~np.isfinite(coordinates).all(axis=1)))
         if bad:
             return (
                 f"a reflector's points must be finite; {bad} of this {kind}'s {points} are "
@@ -209,20 +216,24 @@ def encloses(cast, point: ArrayLike) -> bool:
     return bool(cast(origins, directions).all())
 
 
-def world_points(actor: vtkActor, *, at_most: int | None = None) -> np.ndarray:
+def world_points(
+    actor: vtkActor, *, at_most: int | None = None, copy: bool = True
+) -> np.ndarray:
     """``(n, 3)`` float world coordinates of the points ``actor`` draws (its transform
-    applied); with ``at_most``, no more than that many, evenly strided through them."""
+    applied); with ``at_most``, no more than that many, evenly strided through them.  With
+    ``copy`` False an actor without a transform gives its points as they are stored (often
+    float32, read-only use only)."""
     data = mapper_input(actor)
     if data is None or not hasattr(data, "GetPoints") or data.GetPoints() is None:
         return np.zeros((0, 3))
     points = vtk_to_numpy(data.GetPoints().GetData())
     if at_most is not None and len(points) > at_most:
         points = points[:: -(-len(points) // int(at_most))]
-    points = points.astype(float)
     matrix = matrix_to_numpy(actor.GetMatrix())
     if np.array_equal(matrix, np.eye(4)):
-        return points  # most actors: a million points' product saved on every deformation
-    return points @ matrix[:3, :3].T + matrix[:3, 3]
+        # most actors: a million points' product saved on every deformation
+        return points.astype(float) if copy else points
+    return points.astype(float) @ matrix[:3, :3].T + matrix[:3, 3]
 
 
 def surface_distance(prop: vtkProp3D, point: ArrayLike) -> float:

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from pvenvmap.geometry import sizing
@@ -104,3 +104,20 @@ def test_clipping_range_holds_every_box_seen_from_the_corner_of_a_face():
     nearest = 2.0  # the first box's face
     assert near <= nearest / math.sqrt(1 + 2 * 1.1**2)
     assert sizing.clipping_range((0, 0, 0), []) == (1e-3, 1.0)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    offset=st.floats(-1e7, 1e7),
+    scale=st.floats(1e-3, 1e3),
+    seed=st.integers(0, 2**16),
+)
+def test_the_bounding_radius_of_single_precision_points_is_exact_enough(offset, scale, seed):
+    """Within a thousandth of the radius the points had in double, wherever they lie."""
+    rng = np.random.default_rng(seed)
+    points = (offset + scale * rng.normal(size=(500, 3))).astype(np.float32)
+    centre = 0.5 * (points.min(axis=0).astype(float) + points.max(axis=0).astype(float))
+    exact = float(np.max(np.linalg.norm(points.astype(float) - centre, axis=1)))
+    assert sizing.bounding_radius(points, centre) == pytest.approx(exact, rel=1e-3)
+    assert sizing.bounding_radius(points.astype(float), centre) == pytest.approx(exact, rel=1e-12)
+    assert sizing.bounding_radius(np.zeros((0, 3), np.float32), centre) == 0.0

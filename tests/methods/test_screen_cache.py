@@ -274,9 +274,8 @@ def test_a_resized_window_is_searched_at_its_new_size():
     fresh.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
     fresh.add_mesh(pv.Plane(center=(0, 0, -1.5), i_size=8, j_size=8), color="white")
     fresh.add_mesh(pv.Sphere(center=(0, 2.5, 0), radius=0.5), color="blue")
-    fresh.add_mesh(
-        pv.Sphere(theta_resolution=60, phi_resolution=60), dynamic_reflection={"method": "localized"}
-    )
+    mirror = pv.Sphere(theta_resolution=60, phi_resolution=60)
+    fresh.add_mesh(mirror, dynamic_reflection={"method": "localized"})
     fresh.camera_position = CAMERA
     expected = fresh.screenshot().astype(int)
     fresh.close()
