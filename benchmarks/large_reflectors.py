@@ -5,7 +5,8 @@ Issue 19's targets: a deforming million-triangle reflector's frame <= 1.2x a pla
 up to a million triangles.  Scenes: a million-triangle sphere beside a cube over a floor
 (640x480), its points moved every frame; a 512x512 warped Perlin-noise surface (concave)
 beside a cube (1024x768).  Each variant runs in its own process, so that compiled shaders
-and imports of one do not serve another.
+and imports of one do not serve another; its deforming frames alternate with a plain
+actor's, deforming the same way in the same process.
 
     python benchmarks/large_reflectors.py
 """
@@ -47,15 +48,31 @@ if scene == "deforming":
     pl.camera_position = [(5, -5, 3), (0, 0, 0), (0, 0, 1)]
 pl.show(auto_close=False)
 shown = time.perf_counter()
-frames = []
-for i in range(5 if scene == "deforming" else 0):
-    t = time.perf_counter()
-    mesh.points[:] = base * (1 + 0.05 * np.sin(3 * base[:, 2:3] + 0.5 * i))
-    pl.render()
-    frames.append(time.perf_counter() - t)
+frames, ratios = [], []
+if scene == "deforming":
+    # the deforming frame against a plain actor's deforming in the same process, frame
+    # by frame: separate processes drift apart by more than what is measured
+    plain_mesh = pv.Sphere(theta_resolution=1000, phi_resolution=502)
+    plain = pv.Plotter(off_screen=True, window_size=(640, 480))
+    plain.add_mesh(pv.Cube(center=(3, 0, 0)), color="red")
+    plain.add_mesh(pv.Plane(center=(0, 0, -1.5), i_size=8, j_size=8), color="white")
+    plain.add_mesh(plain_mesh)
+    plain.camera_position = pl.camera_position
+    plain.show(auto_close=False)
+    for i in range(7):
+        times = []
+        for m, p in ((mesh, pl), (plain_mesh, plain)):
+            t = time.perf_counter()
+            m.points[:] = base * (1 + 0.05 * np.sin(3 * base[:, 2:3] + 0.5 * i))
+            p.render()
+            times.append(time.perf_counter() - t)
+        frames.append(times[0])
+        ratios.append(times[0] / times[1])
+    plain.close()
 pl.close()
 print(json.dumps({"add_mesh": added - start, "first_frame": shown - added,
-                  "deforming_frame": float(np.median(frames)) if frames else None}))
+                  "deforming_frame": float(np.median(frames)) if frames else None,
+                  "deforming_over_plain": float(np.median(ratios)) if ratios else None}))
 """
 
 
@@ -82,8 +99,10 @@ def main() -> None:
                 f"{total / (plain['add_mesh'] + plain['first_frame']):.2f}"
             )
             if r["deforming_frame"] is not None:
-                ratio = r["deforming_frame"] / plain["deforming_frame"]
-                line += f", deforming frame {r['deforming_frame']:.3f} s ({ratio:.2f}x plain)"
+                line += (
+                    f", deforming frame {r['deforming_frame']:.3f} s "
+                    f"({r['deforming_over_plain']:.2f}x a plain one's, interleaved)"
+                )
             print(line, flush=True)
 
 
