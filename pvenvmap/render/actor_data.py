@@ -216,9 +216,7 @@ def encloses(cast, point: ArrayLike) -> bool:
     return bool(cast(origins, directions).all())
 
 
-def world_points(
-    actor: vtkActor, *, at_most: int | None = None, copy: bool = True
-) -> np.ndarray:
+def world_points(actor: vtkActor, *, at_most: int | None = None, copy: bool = True) -> np.ndarray:
     """``(n, 3)`` float world coordinates of the points ``actor`` draws (its transform
     applied); with ``at_most``, no more than that many, evenly strided through them.  With
     ``copy`` False an actor without a transform gives its points as they are stored (often
