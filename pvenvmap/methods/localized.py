@@ -153,14 +153,22 @@ class LocalizedMethod(CubeMapMethod):
         back_layer: bool = True,
         program: str = "search",
     ) -> list[tuple[str, str, str]]:
-        """The reflector's program: ``"search"``, compiled with the layers that are
-        captured now (the others' code, never taken, would still cost on a software
-        rasterizer); ``"cached"``, the colours the search found last, read back from the
-        screen cache; ``"quick"``, the plain cube-map lookup, for interactive frames.  The
-        last two hold no search code at all: an untaken branch to it would cost most of
-        what it costs taken; ``"rays"``, each fragment's ray written for the search once
-        per pixel (:mod:`pvenvmap.methods.localized_deferred`); ``"normals"``, the
-        reflector's own normals, for its self layer."""
+        """The reflector's program, one of :data:`PROGRAMS`.
+
+        - ``"search"``: the search in the surface's own program, compiled with the layers
+          captured now (the others' code, never taken, would still cost on a software
+          rasterizer): for what the screen cache cannot hold (translucent, flat, edged);
+        - ``"cached"``: the colours the search once per pixel found, read back from the
+          screen cache (the main view's program wherever it can);
+        - ``"quick"``: the plain cube-map lookup, for interactive frames and other
+          reflectors' captures;
+        - ``"rays"``: each fragment's ray written for the search once per pixel
+          (:mod:`pvenvmap.methods.localized_deferred`);
+        - ``"normals"``: the reflector's own normals, for its self layer.
+
+        All but the first hold no search code at all: an untaken branch to it would cost
+        most of what it costs taken.
+        """
         if program in ("rays", "normals"):
             write = GBUFFER_IMPL if program == "rays" else _WRITE_NORMALS
             return [
