@@ -164,3 +164,46 @@ def test_a_drag_with_the_interactors_own_events_keeps_the_map_until_it_ends(disp
     assert released[3] < 1.0
     assert released[2] == "cached"  # searched once per pixel, read back
     assert released[1] == shown[1] + 1, "the still frame recaptures what the camera's lights lit"
+
+
+BUDGET_SCRIPT = """
+import json
+import warnings
+import pyvista as pv
+import pvenvmap
+
+warnings.simplefilter("ignore", pvenvmap.ReflectionAccuracyWarning)
+pl = pv.Plotter(window_size=(320, 240))
+pl.add_mesh(pv.Plane(center=(0, 0, -1.0), i_size=12, j_size=12), color="white")
+ball = pl.add_mesh(pv.Sphere(radius=0.4, center=(0, 0, 1.2)), color="red")
+mirrors = [
+    pl.add_mesh(pv.Sphere(radius=0.6, center=(x, 0, 0)), dynamic_reflection={"method": "cubemap"})
+    for x in (-1.6, 0.0, 1.6)
+]
+pl.camera_position = [(0.0, -9.0, 4.0), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
+pl.show(interactive_update=True, auto_close=False)
+reflections = [pl.reflections[m] for m in mirrors]
+interactor = pl.iren.interactor
+faces = []
+interactor.SetEventPosition(160, 120)
+interactor.InvokeEvent("LeftButtonPressEvent")
+for step in range(5):
+    ball.position = (0.2 * (step + 1), 0.0, 0.0)  # the scene changes during the drag
+    before = [r.method.views_rendered for r in reflections]
+    interactor.SetEventPosition(160 + 4 * (step + 1), 120)
+    interactor.InvokeEvent("MouseMoveEvent")
+    faces.append(sum(r.method.views_rendered for r in reflections) - sum(before))
+interactor.InvokeEvent("LeftButtonReleaseEvent")
+print(json.dumps({"faces": faces, "waiting": [r.waiting_for_budget for r in reflections]}))
+pl.close()
+"""
+
+
+def test_a_drag_with_the_interactors_own_events_keeps_to_the_windows_budget(display, tmp_path):
+    """An object moved during a real drag: each interactive frame captures no more faces than
+    plotter.reflections.interactive_faces, however many mirrors changed."""
+    script = tmp_path / "budget.py"
+    script.write_text(BUDGET_SCRIPT)
+    result = json.loads(run([script], display, tmp_path).strip().splitlines()[-1])
+    assert all(count <= 2 for count in result["faces"]), result
+    assert sum(result["faces"]) > 0
