@@ -13,10 +13,7 @@ actor's, deforming the same way in the same process.
 
 from __future__ import annotations
 
-import json
-import os
-import subprocess
-import sys
+from pvenvmap.tools.measure import in_fresh_process
 
 SCRIPT = r"""
 import json, os, sys, time
@@ -77,14 +74,7 @@ print(json.dumps({"add_mesh": added - start, "first_frame": shown - added,
 
 
 def run(scene: str, variant: str) -> dict:
-    out = subprocess.run(
-        [sys.executable, "-c", SCRIPT, scene, variant],
-        capture_output=True,
-        text=True,
-        check=True,
-        env={**os.environ, "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow"},
-    )
-    return json.loads(out.stdout.strip().splitlines()[-1])
+    return in_fresh_process(SCRIPT, scene, variant)
 
 
 def main() -> None:

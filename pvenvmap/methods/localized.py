@@ -37,6 +37,7 @@ from ..render import screen_cache, surface_shader
 from ..render.actor_data import (
     change_key,
     far_side_actor,
+    matrix_to_numpy,
     surface_distance,
     touch_cameras,
 )
@@ -64,20 +65,12 @@ SELF_DISTANCE_TEXTURE = "pvenvmapSelfDistance"
 BACK_TEXTURE = "pvenvmapBackTexture"
 BACK_DISTANCE_TEXTURE = "pvenvmapBackDistance"
 SHELL_DISTANCE_TEXTURE = "pvenvmapShellDistance"
-_UNIFORMS = (
-    "pvenvmapEyeOrigin",
-    "pvenvmapFar",
-    "pvenvmapSearch",
-    "pvenvmapBias",
-    "pvenvmapSelfFar",
-    "pvenvmapBackFar",
-    "pvenvmapShellFar",
-)
+# pvenvmapScale, the first of FLOATS, is the shaded methods' own uniform.
+_UNIFORMS = ("pvenvmapEyeOrigin", *FLOATS[1:])
 
-_SEARCH = """
-  vec3 pvenvmapEnvColour = pvenvmapLocalized(pvenvmapTexture, pvenvmapDistance, pvenvmapSelfTexture,
-                          pvenvmapSelfDistance, pvenvmapBackTexture, pvenvmapBackDistance,
-                          pvenvmapShellDistance, pvenvmapOrigin, pvenvmapR);
+_SEARCH = f"""
+  vec3 pvenvmapEnvColour = pvenvmapLocalized({", ".join(SAMPLERS)},
+                                             pvenvmapOrigin, pvenvmapR);
 """
 _CUBE_LOOKUP = """
   vec3 pvenvmapEnvColour = texture(pvenvmapTexture, pvenvmapCubeMap(pvenvmapR)).rgb;
@@ -322,8 +315,7 @@ class LocalizedMethod(CubeMapMethod):
             return viewport
         camera = self.renderer.GetActiveCamera()
         composite = camera.GetCompositeProjectionTransformMatrix(width / max(height, 1), -1.0, 1.0)
-        matrix = np.array([composite.GetElement(i, j) for i in range(4) for j in range(4)])
-        return screen_rect(self.actor.GetBounds(), matrix.reshape(4, 4), viewport)
+        return screen_rect(self.actor.GetBounds(), matrix_to_numpy(composite), viewport)
 
     def _use(self, program: str) -> None:
         if program != self.program:

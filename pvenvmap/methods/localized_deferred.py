@@ -178,7 +178,6 @@ class DeferredSearch:
             quad.release()
         self._passes = {}
         rays, users = self._shared.get(self._window_key, (None, set()))
-        users.discard(id(self))
-        if rays is not None and not users:
-            rays.release()
-            del self._shared[self._window_key]
+        if rays is not None and users <= {id(self)}:
+            rays.release()  # the last user, while its context is there
+        _forget(self._window_key, id(self))

@@ -30,8 +30,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -43,7 +41,7 @@ from ..diagnostics import quiet_accuracy_warnings
 from . import many_reflectors
 from .frame_kinds import default_ratios
 from .glossy_bench import glossy_ratios
-from .measure import frame_seconds, new_plotter
+from .measure import frame_seconds, in_fresh_process, new_plotter
 
 if TYPE_CHECKING:
     import pyvista as pv
@@ -349,13 +347,9 @@ def proxy_ratios(
 
 def cold_start(*, repeats: int = 5) -> dict:
     """Import time added by pvenvmap, and first reflective over first plain frame."""
-    env = {**os.environ, "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow"}
 
-    def run(code: str):
-        out = subprocess.run(
-            [sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True
-        )
-        return float(out.stdout.strip().splitlines()[-1])
+    def run(code: str) -> float:
+        return float(in_fresh_process(code))
 
     # The baseline imports pyvista.plotting too: pvenvmap must (to register
     # its component and extend add_mesh), and every plotting script does.

@@ -9,10 +9,7 @@ reflections in the same process.  ``pvenvmap bench`` reports the default's ratio
 
 from __future__ import annotations
 
-import json
-import os
-import subprocess
-import sys
+from .measure import in_fresh_process
 
 SCRIPT = r"""
 import json, os, sys, time, warnings
@@ -63,14 +60,8 @@ print(json.dumps(out))
 
 
 def run(variant: str) -> dict:
-    out = subprocess.run(
-        [sys.executable, "-c", SCRIPT, variant],
-        capture_output=True,
-        text=True,
-        check=True,
-        env={**os.environ, "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow"},
-    )
-    return json.loads(out.stdout.strip().splitlines()[-1])
+    """One variant's first frame (seconds) and frames over plain ones, in its own process."""
+    return in_fresh_process(SCRIPT, variant)
 
 
 def ratios() -> dict:

@@ -5,7 +5,10 @@ Shared by ``pvenvmap chart``, the failure-regime study and the tests.
 
 from __future__ import annotations
 
+import json
 import os
+import subprocess
+import sys
 import time
 from dataclasses import asdict, dataclass
 from typing import TYPE_CHECKING
@@ -59,6 +62,20 @@ class Measurement:
     def as_dict(self) -> dict:
         """Plain values (JSON/CSV ready)."""
         return asdict(self)
+
+
+def in_fresh_process(code: str, *args: str):
+    """Run Python ``code`` (with ``args`` as ``sys.argv[1:]``) in a new process, with its own
+    imports, GL context and shader compiles, and return the JSON value its last line of
+    output holds."""
+    out = subprocess.run(
+        [sys.executable, "-c", code, *args],
+        capture_output=True,
+        text=True,
+        check=True,
+        env={**os.environ, "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow"},
+    )
+    return json.loads(out.stdout.strip().splitlines()[-1])
 
 
 def new_plotter(window: int):
