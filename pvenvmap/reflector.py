@@ -12,6 +12,7 @@ background.  How the map is made and shown is the method's
 
 from __future__ import annotations
 
+import dataclasses
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -122,6 +123,7 @@ class DynamicReflection:
         self._map_frame = np.eye(3)
         self._pending_frame = np.eye(3)
         self._drawn_key = None
+        self._capture_geometry = None  # geometry_key of the map being captured
         self._drawn: tuple = ([], (1e-3, 1.0))
         self._checked_key = None
         self._points_key = None
@@ -411,6 +413,14 @@ class DynamicReflection:
             views = list(range(self.method.views))  # a new size invalidates every view
             self._pending_views = []
         job = self._job(props, lights, face_size)
+        # The depths of a map whose views were captured over several frames are one
+        # scene's only if every one of them saw the same geometry.
+        geometry = (self._drawn_key, np.asarray(self._pending_frame, dtype=float).tobytes())
+        if len(views) + len(self._pending_views) == self.method.views:
+            self._capture_geometry = geometry  # the first views of this map
+        elif geometry != self._capture_geometry:
+            self._capture_geometry = None
+        job = dataclasses.replace(job, geometry_key=self._capture_geometry)
         self.captured_this_frame = True
         self.method.render_views(job, views)
         if budget is not None and budget.limited:

@@ -63,6 +63,12 @@ class CaptureJob:
     environment : vtkRenderer or None
         The main renderer, whose environment the capture renderers share
         (:func:`pvenvmap.render.cube_capture.share_environment`).
+    geometry_key : tuple or None
+        What the capture's depths depend on (the props' placement, data and what is
+        drawn of them, the centre, the face size and frame; not the lights): two
+        captures with equal keys hold the same depths, so what is derived from
+        depths alone (localized's distance maps) is kept.  None where the map's views
+        were not all captured for one key.
     """
 
     props: Sequence[Any]
@@ -77,6 +83,7 @@ class CaptureJob:
     centre_enclosed: bool = False
     before_view: Callable[[np.ndarray, np.ndarray], None] | None = None
     environment: Any = None
+    geometry_key: tuple | None = None
 
 
 class Method:

@@ -130,6 +130,9 @@ class LocalizedMethod(CubeMapMethod):
         self._distances: dict[int, tuple] = {}  # id(prop) -> (prop, change key, distance)
         self._far = 1.0
         self._self_far = 1.0
+        # geometry keys (CaptureJob.geometry_key) the distance maps were made for
+        self._distance_key = None
+        self._layer_keys: dict[str, tuple] = {}  # "back"/"shell" -> (key, far plane)
         self._centre = np.zeros(3)
         self._radius = 1.0
         # The reflection colours the main view reads, searched once per pixel.
@@ -245,7 +248,11 @@ class LocalizedMethod(CubeMapMethod):
     def finish(self, job: CaptureJob) -> None:
         super().finish(job)
         near, far = job.clip
-        self.distance.run(self.capture.atlas, near, far)
+        # A recapture for the lights alone (a scripted orbit under camera lights) holds
+        # the same depths: the distance map made from them last time still holds.
+        if job.geometry_key is None or job.geometry_key != self._distance_key:
+            self.distance.run(self.capture.atlas, near, far)
+            self._distance_key = job.geometry_key
         self._far = float(far)
         self._centre = np.asarray(job.centroid, dtype=float)
         bounds = np.asarray(self.actor.GetBounds(), dtype=float)
@@ -291,7 +298,8 @@ class LocalizedMethod(CubeMapMethod):
     def _search_screen(self) -> None:
         """The reflector's rays drawn alone as the main camera sees them, then searched."""
         self._use("rays")
-        self.screen.draw(self.actor, self.renderer, target=self.deferred.rays)
+        rect = self._screen_rect()
+        self.screen.draw(self.actor, self.renderer, target=self.deferred.rays, rect=rect)
         prop = self.actor.GetProperty()
         textures = {name: prop.GetTexture(name).GetTextureObject() for name in SAMPLERS}
         floats = dict(zip(FLOATS, self._search_floats(), strict=True))
@@ -299,7 +307,7 @@ class LocalizedMethod(CubeMapMethod):
             self.screen.target,
             textures,
             floats,
-            rect=self._screen_rect(),
+            rect=rect,
             self_layer=self._layers[0],
             back_layer=self._layers[1],
         )
@@ -373,11 +381,22 @@ class LocalizedMethod(CubeMapMethod):
             (shells, self.shell_capture, self.shell_distance, None),
         )
         fars = []
-        for props, capture, distance, before_face in layers:
+        named = zip(("back", "shell"), layers, strict=True)
+        for name, (props, capture, distance, before_face) in named:
             if not props:
                 distance.target.ensure_size(1, 1)
                 distance.target.clear((1.0, 1.0, 1.0))
+                self._layer_keys.pop(name, None)
                 fars.append(1.0)
+                continue
+            # What the layer's depths depend on: the scene's geometry (the job's key)
+            # and which props it draws, at its size.
+            key = None
+            if job.geometry_key is not None:
+                key = (job.geometry_key, tuple(p.__this__ for p in props), size, scale)
+            kept = self._layer_keys.get(name)
+            if name == "shell" and key is not None and kept is not None and kept[0] == key:
+                fars.append(kept[1])  # depths only, and the same: nothing to draw
                 continue
             clip = clipping_range(job.centroid, [p.GetBounds() for p in props], scale=scale)
             capture.capture(
@@ -392,7 +411,9 @@ class LocalizedMethod(CubeMapMethod):
                 before_face=before_face,
                 environment=job.environment,
             )
-            distance.run(capture.atlas, *clip)
+            if key is None or kept is None or kept[0] != key:
+                distance.run(capture.atlas, *clip)
+                self._layer_keys[name] = (key, float(clip[1]))
             fars.append(float(clip[1]))
         self._back_far, self._shell_far = fars
         if far:
@@ -523,6 +544,8 @@ class LocalizedMethod(CubeMapMethod):
         self.self_capture.release()
         self.self_map.release()
         self._self_key = None
+        self._distance_key = None
+        self._layer_keys = {}
         self.back_distance.release()
         self.back_capture.release()
         self.back_map.release()

@@ -23,7 +23,9 @@ SHARPNESS = 3.0
 each edge; nearest steps it)."""
 
 SECANT_STEPS = 5
-"""Secant refinements of a crossing."""
+"""Secant refinements of a crossing (Illinois rule: the true mirror at 256 px, far, near and
+concave, 32.62 / 25.02 / 18.67 dB with plain regula falsi, 32.78 / 26.51 / 18.67 with it, at
+the same cost; four steps of it lose 0.2 dB far, three 0.8)."""
 
 ARM_MARGIN = 0.02
 """How far in front of the reflector's own layer (a fraction of the depth) a ray must be
@@ -62,16 +64,29 @@ float pvenvmapGap(sampler2D distances, float far, vec3 x, out vec2 uv)
 float pvenvmapRefine(sampler2D distances, float far, vec3 origin, vec3 r, float lo, float hi,
                      float gapLo, float gapHi, out float gapMid, out float beyond)
 {{
-  // secant steps between a point in front of a layer and one behind it
+  // Secant steps between a point in front of a layer and one behind it, kept
+  // bracketed (regula falsi) with the Illinois rule: an end kept twice running has its
+  // gap halved, so that a curved gap does not pin one end while the other creeps.
   vec2 uv;
   float mid = hi;
   gapMid = gapHi;
+  float kept = 0.0;  // -1: the front end was kept last, 1: the back end
   for (int k = 0; k < {SECANT_STEPS}; ++k)
   {{
     mid = lo + (hi - lo) * gapLo / (gapLo - gapHi);
     gapMid = pvenvmapGap(distances, far, origin + mid * r, uv);
-    if (gapMid < 0.0) {{ lo = mid; gapLo = gapMid; }}
-    else {{ hi = mid; gapHi = gapMid; }}
+    if (gapMid < 0.0)
+    {{
+      lo = mid; gapLo = gapMid;
+      if (kept > 0.0) gapHi *= 0.5;
+      kept = 1.0;
+    }}
+    else
+    {{
+      hi = mid; gapHi = gapMid;
+      if (kept < 0.0) gapLo *= 0.5;
+      kept = -1.0;
+    }}
   }}
   beyond = hi;
   return mid;

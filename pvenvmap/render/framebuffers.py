@@ -29,6 +29,7 @@ GL_SCISSOR_TEST = 0x0C11
 GL_DEPTH_TEST = 0x0B71
 GL_BLEND = 0x0BE2
 GL_COLOR_BUFFER_BIT = 0x4000
+GL_DEPTH_BUFFER_BIT = 0x0100
 
 
 @functools.cache
@@ -223,6 +224,23 @@ class RenderTarget:
             self.texture.ReleaseGraphicsResources(self._window)
             self.fbo.ReleaseGraphicsResources(self._window)
         self.size = (0, 0)
+
+
+def clear_rect(render_window: vtkRenderWindow, rect) -> None:
+    """Clear ``rect`` (``(x0, y0, width, height)`` px) of the bound framebuffer's colour
+    attachments to transparent black and its depth to the far plane."""
+    state = render_window.GetState()
+    state.Push()
+    try:
+        state.vtkglEnable(GL_SCISSOR_TEST)
+        state.vtkglScissor(*(int(v) for v in rect))
+        state.vtkglColorMask(True, True, True, True)
+        state.vtkglDepthMask(True)
+        state.vtkglClearColor(0.0, 0.0, 0.0, 0.0)
+        state.vtkglClearDepth(1.0)
+        state.vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    finally:
+        state.Pop()
 
 
 @contextlib.contextmanager

@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING
 from . import vtk_classes as vtk
 from .actor_data import change_key
 from .cube_capture import detach_props
-from .framebuffers import RenderTarget, saved_framebuffers
+from .framebuffers import RenderTarget, clear_rect, saved_framebuffers
 
 if TYPE_CHECKING:
     from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer, vtkRenderWindow
@@ -125,13 +125,20 @@ class ScreenCache:
             self.target.clear((0.0, 0.0, 0.0))
 
     def draw(
-        self, actor: vtkActor, renderer: vtkRenderer, target: RenderTarget | None = None
+        self,
+        actor: vtkActor,
+        renderer: vtkRenderer,
+        target: RenderTarget | None = None,
+        *,
+        rect: tuple[int, int, int, int] | None = None,
     ) -> None:
         """Draw ``actor`` alone as ``renderer``'s camera sees it into the cache, or into
         ``target`` (window-sized, as the cache is).
 
         The actor's program must write what the target holds while this runs (the
         caller sets it to): its bare reflection colour with alpha 1 for the cache.
+        With ``rect`` (``(x0, y0, width, height)`` px, holding all the actor covers) only
+        that rectangle is cleared first: the rest keeps what it held.
         """
         width, height = self._window.GetActualSize()
         self.target.ensure_size(max(int(width), 1), max(int(height), 1))
@@ -150,6 +157,11 @@ class ScreenCache:
         camera.Modified()
         with saved_framebuffers(self._window):
             target.bind_for_drawing()
+            # A whole window of two float targets is a memset a software rasterizer
+            # pays per reflector per change; what the actor can cover is enough.
+            ren.SetErase(rect is None)
+            if rect is not None:
+                clear_rect(self._window, rect)
             ren.Render()
         self.draws += 1
 

@@ -280,3 +280,41 @@ def test_a_resized_window_is_searched_at_its_new_size():
     expected = fresh.screenshot().astype(int)
     fresh.close()
     assert np.mean(np.abs(image - expected).max(axis=2) > 2) < 0.005
+
+
+def test_a_recapture_for_the_lights_alone_keeps_the_distance_maps(monkeypatch):
+    """Turning the camera turns its lights: the colours are captured again, but the depths
+    are the scene's, and the distance maps made from them (and the near objects' far
+    sides) are kept until the geometry changes.  Each picture is a fresh plotter's."""
+    from pvenvmap.render.distance_pass import DistancePass
+
+    runs = []
+    run = DistancePass.run
+    monkeypatch.setattr(DistancePass, "run", lambda self, *a: runs.append(1) or run(self, *a))
+
+    def scene(azimuth, ball_at):
+        pl, reflection, ball = _scene()
+        pl.add_mesh(pv.Cube(center=(0.0, -6.0, 1.0)), color="yellow")  # far: a background
+        ball.position = ball_at
+        pl.camera.azimuth = azimuth
+        return pl, reflection, ball
+
+    pl, reflection, ball = scene(0.0, (0.0, 0.0, 0.0))
+    pl.screenshot()
+    assert reflection.method.back_layer
+    made, captures = len(runs), reflection.captures
+    pl.camera.azimuth = 25.0
+    pl.render()
+    turned = pl.screenshot().astype(int)
+    assert reflection.captures == captures + 1, "the camera's lights moved: a recapture"
+    assert len(runs) == made, "no distance map made again"
+    ball.position = (0.3, 0.0, 0.2)
+    pl.render()
+    moved = pl.screenshot().astype(int)
+    assert len(runs) > made, "the geometry changed: the distance maps follow"
+    pl.close()
+    for image, (azimuth, at) in ((turned, (25.0, (0, 0, 0))), (moved, (25.0, (0.3, 0.0, 0.2)))):
+        fresh, _, _ = scene(azimuth, at)
+        expected = fresh.screenshot().astype(int)
+        fresh.close()
+        np.testing.assert_array_equal(image, expected)
