@@ -14,6 +14,7 @@ if TYPE_CHECKING:
     from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
 
     from ..options import ReflectionOptions
+    from ..render.framebuffers import RenderTarget
 
 
 class CubeFacesMethod(Method):
@@ -59,10 +60,15 @@ class CubeFacesMethod(Method):
             environment=job.environment,
         )
 
+    @property
+    def finished_atlas(self) -> RenderTarget:
+        """The atlas of the last finished capture, its colours and depth."""
+        return self.capture.atlas
+
     def images(self) -> dict[str, np.ndarray]:
         if self.capture.atlas.size == (0, 0):
             return {}
-        return {"atlas": self.capture.atlas.read_rgb()}
+        return {"atlas": self.finished_atlas.read_rgb()}
 
     @property
     def face_size(self) -> int:

@@ -133,7 +133,8 @@ class CubeMapMethod(ShadedMethod, CubeFacesMethod):
         # The atlas itself is where the faces render; a separate copy,
         # refreshed when a capture completes, keeps a time-sliced update from
         # showing half old, half new faces.
-        self.map_target = RenderTarget(self.window, depth=False)
+        # with depth, as the capture's atlas has: the two trade storage (finish)
+        self.map_target = RenderTarget(self.window)
         self._copier = QuadCopier(self.window)
 
     @classmethod
@@ -163,11 +164,18 @@ class CubeMapMethod(ShadedMethod, CubeFacesMethod):
             self.map_target.ensure_size(1, 1)
             self.map_target.clear(background)
 
+    @property
+    def finished_atlas(self) -> RenderTarget:
+        # the capture's own atlas traded places with the map shown (finish)
+        return self.capture.atlas if self.material.glossy else self.map_target
+
     def finish(self, job: CaptureJob) -> None:
         atlas = self.capture.atlas
         self.map_target.ensure_size(*atlas.size)
         if not self.material.glossy:  # else convolved straight into the map shown
-            self._copier.copy(atlas, self.map_target, (0, 0, *atlas.size))
+            # The finished atlas becomes the map shown, and the map shown the next
+            # capture's atlas (views captured over several frames fill it unseen).
+            atlas.exchange(self.map_target)
             atlas = self.map_target
         self.shown_atlas(atlas, self.capture.scale, destination=self.map_target)
 

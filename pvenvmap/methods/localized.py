@@ -116,7 +116,7 @@ class LocalizedMethod(CubeMapMethod):
         self._self_key = None  # what the self layer was captured for
         # The scene without the objects near the reflector, coarser: what they hide.
         self.back_capture = CubeCapture(self.window)
-        self.back_map = RenderTarget(self.window, depth=False)
+        self.back_map = RenderTarget(self.window)  # trades storage with its capture's atlas
         self.back_distance = DistancePass(self.window)
         self.shell_capture = CubeCapture(self.window)
         self.shell_distance = DistancePass(self.window)
@@ -251,7 +251,7 @@ class LocalizedMethod(CubeMapMethod):
         # A recapture for the lights alone (a scripted orbit under camera lights) holds
         # the same depths: the distance map made from them last time still holds.
         if job.geometry_key is None or job.geometry_key != self._distance_key:
-            self.distance.run(self.capture.atlas, near, far)
+            self.distance.run(self.finished_atlas, near, far)
             self._distance_key = job.geometry_key
         self._far = float(far)
         self._centre = np.asarray(job.centroid, dtype=float)
@@ -419,7 +419,7 @@ class LocalizedMethod(CubeMapMethod):
         if far:
             atlas = self.back_capture.atlas
             self.back_map.ensure_size(*atlas.size)
-            self._copier.copy(atlas, self.back_map, (0, 0, *atlas.size))
+            atlas.exchange(self.back_map)  # the colours shown, without a copy
 
     def _surface_distance(self, prop, centroid: np.ndarray) -> float:
         """:func:`surface_distance`, kept while the prop, its data and the centroid stay."""

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pyvista as pv
@@ -237,6 +237,9 @@ def world_points(actor: vtkActor, *, at_most: int | None = None, copy: bool = Tr
 def surface_distance(prop: vtkProp3D, point: ArrayLike) -> float:
     """Distance from a world point to an actor's surface (vtkCellLocator).
 
+    The surface and its locator are :func:`far_side_surface`'s, shared by every reflector
+    that asks (sixteen mirror spheres built 112 locators on their first frame for 18 props).
+
     Parameters
     ----------
     prop : vtkProp3D
@@ -251,19 +254,19 @@ def surface_distance(prop: vtkProp3D, point: ArrayLike) -> float:
     from ..geometry import shape
     from . import vtk_classes as vtk
 
-    data = prop.GetMapper().GetInput() if prop.IsA("vtkActor") and prop.GetMapper() else None
-    if data is None or data.GetNumberOfCells() == 0:
+    point = np.asarray(point, dtype=float)
+    surface = far_side_surface(prop) if prop.IsA("vtkActor") else None
+    if surface is None:
         return shape.bounds_distance(point, prop.GetBounds())
-    matrix = matrix_to_numpy(prop.GetMatrix())
-    inverse = np.linalg.inv(matrix)
-    local = inverse[:3, :3] @ np.asarray(point, float) + inverse[:3, 3]
-    locator = vtk.vtkCellLocator()
-    locator.SetDataSet(data)
-    locator.BuildLocator()
+    locator = _surface_locators.get(id(surface))
+    if locator is None:
+        locator = vtk.vtkCellLocator()
+        locator.SetDataSet(surface)
+        locator.BuildLocator()
+        _surface_locators[id(surface)] = locator
     closest = [0.0, 0.0, 0.0]
-    locator.FindClosestPoint(list(local), closest, vtk.mutable(0), vtk.mutable(0), vtk.mutable(0.0))
-    world = matrix[:3, :3] @ np.asarray(closest) + matrix[:3, 3]
-    return float(np.linalg.norm(world - point))
+    locator.FindClosestPoint(list(point), closest, vtk.mutable(0), vtk.mutable(0), vtk.mutable(0.0))
+    return float(np.linalg.norm(np.asarray(closest) - point))
 
 
 def _address(vtk_object) -> str | None:
@@ -327,6 +330,7 @@ FAR_SIDE_CELLS = 2_000_000
 """The most triangles the far-side surfaces kept between calls hold together."""
 
 _far_side_surfaces: dict[tuple, pv.PolyData | None] = {}  # oldest first
+_surface_locators: dict[int, Any] = {}  # id() of a kept surface -> its vtkCellLocator
 
 
 def far_side_surface(actor: vtkActor) -> pv.PolyData | None:
@@ -354,6 +358,7 @@ def far_side_surface(actor: vtkActor) -> pv.PolyData | None:
         oldest = next(iter(_far_side_surfaces))
         dropped = _far_side_surfaces.pop(oldest)
         total -= dropped.n_cells if dropped is not None else 0
+        _surface_locators.pop(id(dropped), None)
     return surface
 
 
@@ -374,7 +379,10 @@ def _world_triangles(actor: vtkActor) -> pv.PolyData | None:
     if surface.n_cells == 0:
         return None
     surface = pv.PolyData(surface.points, faces=surface.faces)
-    return surface.transform(matrix_to_numpy(actor.GetMatrix()), inplace=False)
+    matrix = matrix_to_numpy(actor.GetMatrix())
+    if np.array_equal(matrix, np.eye(4)):
+        return surface  # already a copy of its own
+    return surface.transform(matrix, inplace=False)
 
 
 def far_side_actor(actor: vtkActor) -> vtkActor | None:

@@ -197,6 +197,22 @@ class RenderTarget:
         else:
             self.fbo.ActivateDrawBuffers(self._colours)
 
+    def exchange(self, other: RenderTarget) -> None:
+        """Trade storage with ``other`` (the same size and formats): what this one held,
+        ``other`` holds, and the reverse; each keeps its ``texture``, which now shows the
+        other's colours.  A finished capture becomes the map shown without a copy."""
+        if (self.size, self._depth, self._colours, self._floats) != (
+            other.size,
+            other._depth,
+            other._colours,
+            other._floats,
+        ):
+            raise ValueError("only targets of the same size and formats can trade storage")
+        self.fbo, other.fbo = other.fbo, self.fbo
+        for target in (self, other):
+            target.texture.SetTextureObject(target.fbo.GetColorAttachmentAsTextureObject(0))
+            target.texture.Modified()
+
     def texture_object(self, index: int = 0):
         """The ``vtkTextureObject`` of colour attachment ``index`` (for :class:`QuadPass`)."""
         return self.fbo.GetColorAttachmentAsTextureObject(index)
