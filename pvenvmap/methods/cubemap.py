@@ -130,10 +130,10 @@ class CubeMapMethod(ShadedMethod, CubeFacesMethod):
 
     def __init__(self, renderer: vtkRenderer, actor: vtkActor, options: ReflectionOptions) -> None:
         super().__init__(renderer, actor, options)
-        # The atlas itself is where the faces render; a separate copy,
-        # refreshed when a capture completes, keeps a time-sliced update from
-        # showing half old, half new faces.
-        # with depth, as the capture's atlas has: the two trade storage (finish)
+        # The atlas itself is where the faces render; the map shown is another target,
+        # which trades storage with it when a capture completes (finish), so that a
+        # time-sliced update never shows half old, half new faces.  It has a depth
+        # buffer, as the atlas has, for the two to trade.
         self.map_target = RenderTarget(self.window)
         self._copier = QuadCopier(self.window)
 

@@ -101,9 +101,9 @@ def test_a_body_closed_around_its_centre_gets_no_layer_of_itself(make_plotter, f
     ("scene", "psnr", "wrong"),
     [
         # the targets against the true mirror at 256-px faces; measured in the 256-px window:
-        ("far", 30.0, 0.005),  # 32.5 dB, 0.38%
-        ("near", 25.0, 0.03),  # 25.02 dB, 0.96%
-        ("concave", 15.0, 0.30),  # 18.95 dB, 2.8%
+        ("far", 30.0, 0.005),  # 32.78 dB, 0.38%
+        ("near", 25.0, 0.03),  # 26.51 dB, 0.90%
+        ("concave", 15.0, 0.30),  # 18.67 dB, 2.83%
     ],
 )
 def test_the_true_mirror_targets_at_256_px(scene, psnr, wrong):
