@@ -143,11 +143,17 @@ class PlanarMethod(ShadedMethod):
 
     @classmethod
     def variant_for(
-        cls, actor: vtkActor, data: vtkDataSet, options: ReflectionOptions
+        cls,
+        actor: vtkActor,
+        data: vtkDataSet,
+        options: ReflectionOptions,
+        *,
+        render_pass: bool = False,
     ) -> ShaderVariant:
         # Always lit: seen edge-on (or a parallel camera behind the plane), the mirror
         # shows its own surface.
-        return dataclasses.replace(super().variant_for(actor, data, options), lit=True)
+        variant = super().variant_for(actor, data, options, render_pass=render_pass)
+        return dataclasses.replace(variant, lit=True)
 
     @classmethod
     def lookup(cls, variant: ShaderVariant) -> list[tuple[str, str, str]]:

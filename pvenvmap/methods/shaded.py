@@ -78,12 +78,24 @@ class ShadedMethod(Method):
 
     @classmethod
     def variant_for(
-        cls, actor: vtkActor, data: vtkDataSet, options: ReflectionOptions
+        cls,
+        actor: vtkActor,
+        data: vtkDataSet,
+        options: ReflectionOptions,
+        *,
+        render_pass: bool = False,
     ) -> ShaderVariant:
-        """The shader variant ``actor`` needs now."""
+        """The shader variant ``actor`` needs now (``render_pass``: whether its renderer
+        draws through a render pass)."""
         reflectivity = surface_shader.mirror_reflectivity(actor, options.reflectivity)
         pbr = cls.shades_material and Material.of(actor).pbr
-        return ShaderVariant.of(actor, data, lit=reflectivity < 1.0, pbr=pbr)
+        return ShaderVariant.of(
+            actor, data, lit=reflectivity < 1.0, pbr=pbr, render_pass=render_pass
+        )
+
+    def _variant_now(self, data: vtkDataSet) -> ShaderVariant:
+        render_pass = self.renderer.GetPass() is not None
+        return self.variant_for(self.actor, data, self.options, render_pass=render_pass)
 
     @classmethod
     def check(cls, actor: vtkActor, data: vtkDataSet, options: ReflectionOptions) -> None:
@@ -93,7 +105,7 @@ class ShadedMethod(Method):
         return surface_shader.replacements(variant, self.lookup(variant))
 
     def install(self, data: vtkDataSet) -> None:
-        self._variant = self.variant_for(self.actor, data, self.options)
+        self._variant = self._variant_now(data)
         self._code = self._code_for(self._variant)
         surface_shader.install(self.actor, self._code)
         self.actor.GetProperty().SetTexture(surface_shader.TEXTURE_NAME, self.map_texture())
@@ -106,7 +118,7 @@ class ShadedMethod(Method):
 
     def update_shading(self, data: vtkDataSet) -> None:
         self.material = Material.of(self.actor)
-        variant = self.variant_for(self.actor, data, self.options)
+        variant = self._variant_now(data)
         if variant != self._variant:
             code = self._code_for(variant)  # raises before the old code is removed
             self._variant = variant

@@ -127,7 +127,7 @@ _EDGES = "\n  gl_FragData[0].rgb = mix(gl_FragData[0].rgb, edgeColor, emix * edg
 def shade(env_expression: str, variant: ShaderVariant) -> str:
     """GLSL that writes the fragment's colour from the environment colour expression."""
     lit, edges = variant.lit, variant.edges
-    tail = _EDGES if edges else ""
+    tail = (_EDGES if edges else "") + SHADOW_BAKE_TAIL
     if variant.pbr:
         return material.pbr_shade(env_expression, material.IRRADIANCE_LOOKUP) + tail
     if not lit:
@@ -182,16 +182,28 @@ class ShaderVariant:
         Whether the reflector is shaded with its PBR material (:mod:`material`):
         Fresnel, irradiance and the lights' highlights, in place of the
         ``reflectivity`` mix (``lit`` is then False).
+    render_pass : bool, default: False
+        Whether the renderer draws through a render pass (``enable_shadows``,
+        ``enable_ssao``, ...): the passes put their own code at VTK's lighting tag (a
+        shadow map's depth, SSAO's positions and normals), which then stays in the
+        shader of a pure mirror too (:func:`lighting`).
     """
 
     lit: bool = False
     point_normals: bool = True
     edges: bool = False
     pbr: bool = False
+    render_pass: bool = False
 
     @classmethod
     def of(
-        cls, actor: vtkActor, data: vtkDataSet, *, lit: bool, pbr: bool = False
+        cls,
+        actor: vtkActor,
+        data: vtkDataSet,
+        *,
+        lit: bool,
+        pbr: bool = False,
+        render_pass: bool = False,
     ) -> ShaderVariant:
         """The variant ``actor`` needs for the data set ``data`` it draws now."""
         prop = actor.GetProperty()
@@ -203,6 +215,7 @@ class ShaderVariant:
             point_normals=bool(point_normals),
             edges=bool(prop.GetEdgeVisibility()),
             pbr=pbr,
+            render_pass=bool(render_pass),
         )
 
 
@@ -233,8 +246,24 @@ def replacements(
 
 
 def lighting(variant: ShaderVariant) -> str:
-    """VTK's own lighting code, kept only where it is mixed in."""
-    return "//VTK::Light::Impl\n" if variant.lit else ""
+    """VTK's own lighting code, kept where it is mixed in or a render pass hooks its tag."""
+    return "//VTK::Light::Impl\n" if variant.lit or variant.render_pass else ""
+
+
+# VTK's shadow-map bake (vtkShadowMapBakerPass) writes the light's depth into the colour at
+# VTK's lighting tag, which the reflector's own colour, written after it, overwrote: every
+# mirror cast a wrong shadow.  The bake's line becomes a macro (a post replacement) and the
+# bake is written after the colour (SHADOW_BAKE_TAIL, at the end of shade()).
+_SHADOW_BAKE_LINE = "gl_FragData[0].r = exp(depthC * ldepth);"
+_SHADOW_BAKE_DEFINE = "\n#define PVENVMAP_SHADOW_BAKE exp(depthC * ldepth)\n"
+SHADOW_BAKE_TAIL = """
+#ifdef PVENVMAP_SHADOW_BAKE
+  gl_FragData[0].r = PVENVMAP_SHADOW_BAKE;
+#endif
+"""
+"""GLSL after a reflector's colour: in a shadow map's bake, the depth the bake writes."""
+POST_REPLACEMENTS = (("fragment", _SHADOW_BAKE_LINE, _SHADOW_BAKE_DEFINE),)
+"""``(stage, text, code)`` replaced after VTK's own replacements and its passes'."""
 
 
 _UNIFORMS = ("pvenvmapEyeToMap", "pvenvmapParallel", "pvenvmapReflectivity", "pvenvmapScale")
@@ -250,6 +279,8 @@ def install(actor: vtkActor, code: Sequence[tuple[str, str, str]]) -> None:
     }
     for stage, tag, text in code:
         add[stage](tag, True, text, False)
+    for stage, text, replacement in POST_REPLACEMENTS:
+        add[stage](text, False, replacement, False)
 
 
 def uninstall(
@@ -265,6 +296,8 @@ def uninstall(
     }
     for stage, tag, _ in code:
         clear[stage](tag, True)
+    for stage, text, _ in POST_REPLACEMENTS:
+        clear[stage](text, False)
     if not uniforms:
         return
     for stage_uniforms in (

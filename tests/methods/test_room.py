@@ -193,7 +193,7 @@ def test_a_pure_mirror_leaves_out_its_lighting_without_changing_a_pixel(
     monkeypatch.setattr(
         ShadedMethod,
         "variant_for",
-        classmethod(lambda cls, *args: dataclasses.replace(choose(cls, *args), lit=True)),
+        classmethod(lambda cls, *a, **k: dataclasses.replace(choose(cls, *a, **k), lit=True)),
     )
     # a fresh plotter: both are first frames, drawn the same way (a later still frame of
     # localized reads its colours back from the screen cache)
