@@ -161,16 +161,19 @@ class SceneChecks:
         centre = np.asarray(surface.center)
         surface.points = surface.points - centre
         self.closed = shape.is_closed(surface.regular_faces)
-        cast = actor_data.ray_caster(surface)
-        seen = shape.self_visibility(
-            surface.points,
-            surface.point_data["Normals"],
-            closed=self.closed,
-            cast=cast,
-        )
-        self.self_seen = seen
-        # one locator for both: the concave method's self layer needs the centre outside
-        self.centre_enclosed = actor_data.encloses(cast, np.zeros(3))
+        normals = surface.point_data["Normals"]
+        if self.closed and shape.seen_convex(surface.points, normals):
+            # A closed convex surface never sees itself and holds its centre: no rays
+            # to cast, and no locator to build for them (0.12 s for a million triangles).
+            self.self_seen = 0.0
+            self.centre_enclosed = True
+        else:
+            cast = actor_data.ray_caster(surface)
+            self.self_seen = shape.self_visibility(
+                surface.points, normals, closed=self.closed, cast=cast
+            )
+            # one locator for both: the concave method's self layer needs the centre outside
+            self.centre_enclosed = actor_data.encloses(cast, np.zeros(3))
         if warn:
             self.warn_shape()
 

@@ -469,6 +469,36 @@ def test_convex_reflectors_raise_no_concavity_warning(mesh):
     pl.close()
 
 
+@pytest.mark.parametrize(
+    ("mesh", "casts", "concave"),
+    [
+        (pv.Sphere(theta_resolution=200, phi_resolution=100), False, False),
+        (pv.Sphere().scale([2.0, 1.0, 0.5]), False, False),  # an ellipsoid
+        (pv.ParametricTorus(), True, True),
+        (pv.Sphere().remove_cells([0, 1]), True, False),  # open: seen from both sides
+    ],
+    ids=["sphere", "ellipsoid", "torus", "open sphere"],
+)
+def test_only_a_surface_not_seen_convex_casts_rays_at_itself(monkeypatch, mesh, casts, concave):
+    """A closed convex reflector never sees itself: its shape check builds no cell locator
+    (0.12 s of a million-triangle sphere's add_mesh); anything else is cast as before."""
+    from pvenvmap.render import actor_data
+
+    built = []
+    caster = actor_data.ray_caster
+    monkeypatch.setattr(actor_data, "ray_caster", lambda s: built.append(1) or caster(s))
+    pl = _environment_plotter()
+    actor = pl.add_mesh(mesh, dynamic_reflection=True)
+    _frame(pl)
+    checks = pl.reflections[actor].checks
+    seen, closed, found_concave = checks.self_seen, checks.closed, checks.concave
+    pl.close()
+    assert bool(built) == casts
+    assert found_concave == concave
+    if not casts:
+        assert seen == 0.0 and closed
+
+
 def test_degenerate_triangles_raise_no_numpy_warnings():
     sphere = pv.Sphere()
     points = np.vstack([sphere.points, [[0.0, 0.0, 2.0]] * 3])

@@ -212,3 +212,71 @@ def tangent_plane_score(points: ArrayLike, normals: ArrayLike, *, closed: bool) 
     heights = normals @ points.T - np.sum(normals * points[index], axis=1)[:, None]
     worst = max(float(np.max(heights)), 0.0 if closed else float(-np.min(heights)))
     return max(worst, 0.0) / extent
+
+
+CONVEX_TOLERANCE = 1e-4
+"""Heights in front of a tangent plane below this fraction of the surface's extent count as
+behind it (a tessellation's rounding, not a fold)."""
+
+
+def seen_convex(
+    points: ArrayLike,
+    normals: ArrayLike,
+    *,
+    planes: int = 400,
+    against: int = 20_000,
+    tolerance: float = CONVEX_TOLERANCE,
+) -> bool:
+    """Whether a closed surface is convex as far as a sample can tell: every one of ``against``
+    points lies behind the tangent planes of ``planes`` vertices.
+
+    A mirror ray leaves a convex surface in front of the tangent plane at its start, where
+    nothing of the surface lies: such a surface never sees itself, and the ray casts of
+    :func:`self_visibility` (and the cell locator they need: 0.12 s for a million triangles)
+    can be skipped.  Evenly spaced samples; a fold narrower than their spacing can be missed,
+    as :func:`self_visibility`'s 400 rays can miss it.
+
+    Parameters
+    ----------
+    points : (v, 3) float
+    normals : (v, 3) float
+        Outward normals.
+    planes, against : int
+        Vertices whose tangent planes are tested, and points tested against them.
+    tolerance : float
+        Of the points' extent.
+
+    Returns
+    -------
+    bool
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from pvenvmap.geometry.shape import seen_convex
+    >>> t = np.linspace(0, 2 * np.pi, 24, endpoint=False)
+    >>> circle = np.column_stack([np.cos(t), np.sin(t), 0 * t])
+    >>> seen_convex(circle, circle)
+    True
+    >>> dented = circle * np.where(np.arange(24) == 0, 0.5, 1.0)[:, None]
+    >>> seen_convex(dented, circle)
+    False
+    """
+    points = np.asarray(points, float)
+    normals = np.asarray(normals, float)
+    if len(points) < 2:
+        return True
+    pick = np.unique(np.linspace(0, len(points) - 1, min(planes, len(points))).astype(int))
+    n, pick = _unit_rows(normals[pick], pick)
+    if len(pick) == 0:
+        return False  # no normals to test with: leave it to the ray casts
+    spread = np.linspace(0, len(points) - 1, min(against, len(points))).astype(int)
+    tested = points[np.unique(spread)]
+    extent = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0))) or 1.0
+    limit = tolerance * extent
+    offsets = np.sum(n * points[pick], axis=1)
+    for start in range(0, len(pick), 64):  # 64 planes at a time: 10 MB, not 64
+        heights = n[start : start + 64] @ tested.T - offsets[start : start + 64, None]
+        if float(np.max(heights)) > limit:
+            return False
+    return True

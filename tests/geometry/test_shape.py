@@ -68,3 +68,29 @@ def test_a_quad_mesh_is_closed_as_its_triangles_are():
     assert not shape.is_closed(cube.triangulate().regular_faces[:11])
     grid = pv.Plane(i_resolution=5, j_resolution=4)  # open
     assert not shape.is_closed(grid.regular_faces)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(8, 300), st.integers(0, 2**32 - 1))
+def test_a_convex_hull_is_seen_convex(n, seed):
+    """Vertex normals averaged from the facets round a vertex make supporting planes."""
+    points = np.random.default_rng(seed).normal(size=(n, 3)) * [3.0, 1.0, 0.5]
+    hull = ConvexHull(points)
+    normals = np.zeros_like(points)
+    for simplex, equation in zip(hull.simplices, hull.equations, strict=True):
+        normals[simplex] += equation[:3]
+    used = np.unique(hull.simplices)
+    assert shape.seen_convex(points[used], normals[used])
+
+
+def test_a_dent_or_a_fold_is_not_seen_convex():
+    import pyvista as pv
+
+    sphere = pv.Sphere(theta_resolution=60, phi_resolution=60)
+    dented = sphere.points.copy()
+    cap = dented[:, 2] > 0.4  # a cap pressed in
+    dented[cap, 2] = 0.8 - dented[cap, 2]
+    torus = pv.ParametricTorus().compute_normals()
+    assert shape.seen_convex(sphere.points, sphere.point_data["Normals"])
+    assert not shape.seen_convex(dented, sphere.point_data["Normals"])
+    assert not shape.seen_convex(torus.points, torus.point_data["Normals"])
