@@ -208,10 +208,28 @@ def tangent_plane_score(points: ArrayLike, normals: ArrayLike, *, closed: bool) 
     if len(index) < 2:
         return 0.0
     extent = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0))) or 1.0
-    # heights[i, j]: how far point j stands in front of point i's tangent plane
-    heights = normals @ points.T - np.sum(normals * points[index], axis=1)[:, None]
-    worst = max(float(np.max(heights)), 0.0 if closed else float(-np.min(heights)))
+    front, behind = _tangent_heights(points[index], normals, points)
+    worst = max(front, 0.0 if closed else behind)
     return max(worst, 0.0) / extent
+
+
+def _tangent_heights(
+    origins: np.ndarray, normals: np.ndarray, points: np.ndarray, *, stop_above: float = np.inf
+) -> tuple[float, float]:
+    """How far ``points`` (n, 3) stand in front of, and behind, the planes through
+    ``origins`` (m, 3) with unit ``normals`` (m, 3), at most: ``(front, behind)``.
+
+    64 planes at a time (400 planes against 20,000 points at once would hold 64 MB);
+    once ``front`` passes ``stop_above`` the rest are not looked at."""
+    offsets = np.sum(normals * origins, axis=1)
+    front, behind = -np.inf, -np.inf
+    for start in range(0, len(normals), 64):
+        heights = normals[start : start + 64] @ points.T - offsets[start : start + 64, None]
+        front = max(front, float(np.max(heights)))
+        behind = max(behind, float(-np.min(heights)))
+        if front > stop_above:
+            break
+    return front, behind
 
 
 CONVEX_TOLERANCE = 1e-4
@@ -274,9 +292,5 @@ def seen_convex(
     tested = points[np.unique(spread)]
     extent = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0))) or 1.0
     limit = tolerance * extent
-    offsets = np.sum(n * points[pick], axis=1)
-    for start in range(0, len(pick), 64):  # 64 planes at a time: 10 MB, not 64
-        heights = n[start : start + 64] @ tested.T - offsets[start : start + 64, None]
-        if float(np.max(heights)) > limit:
-            return False
-    return True
+    front, _ = _tangent_heights(points[pick], n, tested, stop_above=limit)
+    return front <= limit
