@@ -160,10 +160,16 @@ def world_surface(actor: vtkActor, *, triangulate: bool = True) -> pv.PolyData:
             mesh = mesh.compute_normals(
                 cell_normals=False, split_vertices=False, auto_orient_normals=False
             )
+    return _in_world(mesh, actor)
+
+
+def _in_world(surface: pv.PolyData, actor: vtkActor) -> pv.PolyData:
+    """``surface`` (a copy of the actor's own) under the actor's transform; itself under an
+    identity one (a million points' transform is 0.04 s)."""
     matrix = matrix_to_numpy(actor.GetMatrix())
     if np.array_equal(matrix, np.eye(4)):
-        return mesh  # a copy already (0.04 s of a million points' transform saved)
-    return mesh.transform(matrix, inplace=False)
+        return surface
+    return surface.transform(matrix, inplace=False)
 
 
 def _one_polygon_size(mesh: pv.PolyData) -> bool:
@@ -381,11 +387,7 @@ def _world_triangles(actor: vtkActor) -> pv.PolyData | None:
     surface = surface.triangulate()  # strips too
     if surface.n_cells == 0:
         return None
-    surface = pv.PolyData(surface.points, faces=surface.faces)
-    matrix = matrix_to_numpy(actor.GetMatrix())
-    if np.array_equal(matrix, np.eye(4)):
-        return surface  # already a copy of its own
-    return surface.transform(matrix, inplace=False)
+    return _in_world(pv.PolyData(surface.points, faces=surface.faces), actor)
 
 
 def far_side_actor(actor: vtkActor) -> vtkActor | None:
