@@ -113,6 +113,8 @@ class SceneChecks:
         """Warning causes the reflection's method gets right (``Method.exact_for``)."""
         self.self_seen = 0.0
         self.closed = True  # whether the last shape check found the surface closed
+        self.oriented = False  # closed, with its faces wound consistently
+        self.convex = False  # closed, and convex as far as its sampled tangent planes tell
         self.centre_enclosed = False  # and the centre of its bounds shut in by it
         self._shape = ShapeCheck()
 
@@ -148,6 +150,10 @@ class SceneChecks:
             self.check_shape(warn=warn)
             self._shape.record(data, closed=self.closed)
 
+    def shape_current(self, data: vtkDataSet) -> bool:
+        """Whether the last shape check saw ``data``'s topology (a deformation keeps it)."""
+        return self._shape.saw_topology(data)
+
     @property
     def concave(self) -> bool:
         """Whether the last shape check found the reflector seeing itself."""
@@ -160,9 +166,12 @@ class SceneChecks:
         # coordinates leave too few digits for the rays' start offset.
         centre = np.asarray(surface.center)
         surface.points = surface.points - centre
-        self.closed = shape.is_closed(surface.regular_faces)
+        faces = surface.regular_faces
+        self.oriented = shape.is_closed_and_oriented(faces, surface.n_points)
+        self.closed = self.oriented or shape.is_closed(faces)
         normals = surface.point_data["Normals"]
-        if self.closed and shape.seen_convex(surface.points, normals):
+        self.convex = self.closed and shape.seen_convex(surface.points, normals)
+        if self.convex:
             # A closed convex surface never sees itself and holds its centre: no rays
             # to cast, and no locator to build for them (0.12 s for a million triangles).
             self.self_seen = 0.0
@@ -234,6 +243,10 @@ class ShapeCheck:
         else:
             key.append(data.GetMTime())
         return tuple(key)
+
+    def saw_topology(self, data: vtkDataSet) -> bool:
+        """Whether the last full check was of ``data``'s topology."""
+        return self._topology is not None and self._topology_key(data) == self._topology
 
     def needs_full_check(self, data: vtkDataSet) -> bool:
         if data.GetMTime() == self._data_mtime:

@@ -27,6 +27,7 @@ from .options import ReflectionOptions
 from .render import actor_data
 from .render.backdrop import Backdrop, load_environment
 from .render.cube_capture import scene_props, world_lights
+from .render.face_culling import FaceCulling
 from .render.material import Material
 from .render.proxies import ProxyCache
 
@@ -113,6 +114,7 @@ class DynamicReflection:
         method_class = methods.get(self._choose(data, props))
         method_class.check(actor, data, options)
         self.method: Method = self._install(method_class, data)
+        self.culling = FaceCulling(actor, renderer)  # its back faces, where none shows
         self.captures = 0
         self.proxies = ProxyCache()
         self.backdrop = Backdrop(load_environment(options.environment))
@@ -492,6 +494,7 @@ class DynamicReflection:
     def before_main_view(self, *, still: bool) -> None:
         """The last step before the main view draws (``still``: no reflection of the
         renderer captured anything this frame): the method may reuse what it drew last."""
+        self.culling.arm(self.checks)
         self.method.main_view(still=still, interactive=self._interactive)
 
     def _before_view(self, eye_to_world: np.ndarray, eye_position: np.ndarray) -> None:
@@ -519,6 +522,7 @@ class DynamicReflection:
 
     def release(self) -> None:
         """Undo everything: shaders, textures, GL resources."""
+        self.culling.release()
         self.method.release()
         self.proxies.clear()
         self.backdrop.release(self.window)

@@ -154,6 +154,102 @@ def is_closed(triangles: ArrayLike) -> bool:
     return total == 0
 
 
+def is_closed_and_oriented(faces: ArrayLike, point_count: int) -> bool:
+    """Whether every edge of a mesh is met once in each direction: the mesh is closed and
+    its faces are wound consistently, so that the faces a camera outside it sees all wind
+    the same way on screen (and back-face culling drops only what is hidden).
+
+    Each directed edge ``(a, b)`` adds ``u[a] v[b] - u[b] v[a]`` (wrapping 64-bit
+    products of two fixed random hashes of the point ids): the term is antisymmetric, so
+    the sum is 0 when each edge's reverse is met as often as itself, and a lone or
+    doubled direction leaves a remainder but by a chance of about 2**-64.  It costs less
+    than :func:`is_closed` (a million triangles: 0.07 s), which it implies.
+
+    Parameters
+    ----------
+    faces : (t, k) int
+        Point ids, ``k`` per face, each face wound as it is drawn.
+    point_count : int
+        Points the ids index.
+
+    Returns
+    -------
+    bool
+        True for no faces.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from pvenvmap.geometry.shape import is_closed_and_oriented
+    >>> tetrahedron = np.array([[0, 1, 2], [0, 3, 1], [1, 3, 2], [2, 3, 0]])
+    >>> is_closed_and_oriented(tetrahedron, 4)
+    True
+    >>> flipped = tetrahedron.copy(); flipped[0] = flipped[0, ::-1]
+    >>> is_closed_and_oriented(flipped, 4), is_closed_and_oriented(tetrahedron[:3], 4)
+    (False, False)
+    """
+    faces = np.asarray(faces)
+    if faces.size == 0:
+        return True
+    ids = np.arange(int(point_count), dtype=np.uint64)
+    u = _mix64(ids ^ np.uint64(0x9E3779B97F4A7C15))
+    v = _mix64(ids + np.uint64(0x632BE59BD9B4E019))
+    corner_u, corner_v = u[faces], v[faces]
+    corners = faces.shape[1]
+    total = np.uint64(0)
+    with np.errstate(over="ignore"):
+        for first in range(corners):
+            second = (first + 1) % corners
+            total += np.dot(corner_u[:, first], corner_v[:, second])
+            total -= np.dot(corner_u[:, second], corner_v[:, first])
+    return bool(total == 0)
+
+
+def winding_sign(triangles: ArrayLike, centre: ArrayLike) -> int:
+    """Which way a sample of a surface's triangles winds about a point inside it.
+
+    ``+1`` when every triangle winds counter-clockwise seen from the side away from
+    ``centre`` (outward: OpenGL's front faces are those a camera outside sees), ``-1``
+    when every one winds clockwise, ``0`` when they disagree or one is degenerate.  For a
+    closed, consistently wound surface (:func:`is_closed_and_oriented`) that is star-shaped
+    about ``centre`` (a convex one is, about any point inside it) every triangle agrees.
+
+    Parameters
+    ----------
+    triangles : (t, 3, 3) float
+        Each triangle's corners, in the order it is drawn.
+    centre : (3,) float
+
+    Returns
+    -------
+    int
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from pvenvmap.geometry.shape import winding_sign
+    >>> corners = np.array([[1.0, 0, 0], [0, 1, 0], [0, 0, 1]])[None]
+    >>> winding_sign(corners, np.zeros(3)), winding_sign(corners[:, ::-1], np.zeros(3))
+    (1, -1)
+    """
+    t = np.asarray(triangles, float) - np.asarray(centre, float)
+    if len(t) == 0:
+        return 0
+    volumes = np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2]))
+    scale = np.max(np.abs(t)) ** 3
+    if not np.all(np.isfinite(volumes)) or not scale > 0:
+        return 0
+    # a sliver's volume within rounding of 0 says nothing of its winding
+    tiny = np.abs(volumes) <= 1e-12 * scale
+    if np.any(tiny):
+        return 0
+    if np.all(volumes > 0):
+        return 1
+    if np.all(volumes < 0):
+        return -1
+    return 0
+
+
 def _mix64(x: np.ndarray) -> np.ndarray:
     """SplitMix64's finaliser, in place: uint64 in, well-mixed uint64 out (wrapping)."""
     with np.errstate(over="ignore"):

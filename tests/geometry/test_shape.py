@@ -94,3 +94,40 @@ def test_a_dent_or_a_fold_is_not_seen_convex():
     assert shape.seen_convex(sphere.points, sphere.point_data["Normals"])
     assert not shape.seen_convex(dented, sphere.point_data["Normals"])
     assert not shape.seen_convex(torus.points, torus.point_data["Normals"])
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(8, 200), st.integers(0, 2**32 - 1), st.integers(0, 3))
+def test_a_hull_wound_outwards_is_closed_and_oriented_until_a_face_turns(n, seed, turned):
+    points = np.random.default_rng(seed).normal(size=(n, 3))
+    hull = ConvexHull(points)
+    triangles = hull.simplices.copy()
+    # scipy leaves the winding arbitrary: wind each face so its normal points outwards
+    corners = points[triangles]
+    normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    inward = np.einsum("ij,ij->i", normal, corners[:, 0] - points[hull.vertices].mean(0)) < 0
+    triangles[inward] = triangles[inward, ::-1]
+    assert shape.is_closed_and_oriented(triangles, n)
+    assert shape.is_closed_and_oriented(triangles[:, ::-1], n)  # wound inwards: still consistent
+    centre = points[hull.vertices].mean(0)
+    assert shape.winding_sign(points[triangles], centre) == 1
+    assert shape.winding_sign(points[triangles[:, ::-1]], centre) == -1
+    if turned:
+        rng = np.random.default_rng(seed + 1)
+        flip = rng.choice(len(triangles), turned, replace=False)
+        triangles[flip] = triangles[flip, ::-1]
+        assert not shape.is_closed_and_oriented(triangles, n)
+        assert shape.winding_sign(points[triangles], centre) == 0
+    assert not shape.is_closed_and_oriented(triangles[1:], n)  # a hole
+
+
+def test_a_quad_mesh_is_oriented_as_pyvista_winds_it():
+    import pyvista as pv
+
+    cube = pv.Cube()  # six quads on eight points
+    assert shape.is_closed_and_oriented(cube.regular_faces, cube.n_points)
+    assert shape.winding_sign(cube.points[cube.regular_faces[:, :3]], cube.center) == 1
+    sphere = pv.Sphere()
+    corners = sphere.points[sphere.regular_faces]
+    assert shape.is_closed_and_oriented(sphere.regular_faces, sphere.n_points)
+    assert shape.winding_sign(corners, sphere.center) == 1  # outwards, as VTK draws front faces

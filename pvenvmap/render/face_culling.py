@@ -1,0 +1,253 @@
+"""A closed reflector's back faces left undrawn in the reflector's own passes.
+
+A software rasterizer sets up every triangle it is given, and a reflector of a million
+triangles is drawn twice a frame (its rays for the search, then the main view).  Seen
+from outside, a closed surface whose faces are wound consistently hides each face turned
+away from the camera behind one turned towards it, so culling the back faces changes no
+pixel and drops half of what is set up.  :class:`FaceCulling` culls them where that is
+known to hold: the last shape check found the surface closed, consistently wound and
+convex (:mod:`pvenvmap.diagnostics`), a sample of its triangles winds one way about its
+centre now (:func:`pvenvmap.geometry.shape.winding_sign`: a deformation that turns it
+inside out is seen), the camera and its near plane are outside its bounds, it is opaque,
+drawn as a surface, not clipped, and no render pass (shadows, SSAO) draws it from
+elsewhere.
+
+VTK culls through the actor's property, which is the user's, and whose modification time
+keys VTK's shaders and the other reflectors' captures.  So the culling is set on the GL
+state around the mapper's own draw instead: on at the ``UpdateShaderEvent`` VTK's
+polygon mapper sends just before it draws, off at the ``ProgressEvent`` that ends its
+draw, and only while armed: from just before the main view (whose first draw of the
+reflector is the screen cache's rays, with the main camera) to the end of the main
+renderer's render.  Captures from other centres, and the reflector's own self layer,
+draw it whole.
+"""
+
+from __future__ import annotations
+
+import functools
+import weakref
+from typing import TYPE_CHECKING
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+from ..geometry import shape
+from . import vtk_classes as vtk
+from .actor_data import mapper_input, matrix_to_numpy
+from .cube_capture import detach_props
+from .framebuffers import RenderTarget, saved_framebuffers
+
+if TYPE_CHECKING:
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkMapper, vtkRenderer
+
+    from ..diagnostics import SceneChecks
+
+GL_CULL_FACE = 0x0B44
+GL_FRONT = 0x0404
+GL_BACK = 0x0405
+
+SAMPLE_TRIANGLES = 256
+"""Triangles whose winding about the centre is checked each frame (a fixed, even spread)."""
+
+
+def drawing_mapper(actor: vtkActor) -> vtkMapper | None:
+    """The OpenGL polygon mapper that draws ``actor``: its own mapper, or the one a
+    ``vtkDataSetMapper`` hands its polygons to (made at its first render; None before,
+    and for a composite mapper)."""
+    mapper = actor.GetMapper()
+    if mapper is not None and mapper.IsA("vtkDataSetMapper"):
+        mapper = mapper.GetPolyDataMapper()
+    if mapper is None or not mapper.IsA("vtkOpenGLPolyDataMapper"):
+        return None
+    if mapper.IsA("vtkCompositePolyDataMapper"):
+        return None
+    return mapper
+
+
+def _sample_triangles(data) -> np.ndarray | None:
+    """(t, 3, 3) float: the first three corners of an even spread of ``data``'s polygons,
+    in its own coordinates (None: no polygons, or strips, whose winding alternates)."""
+    polys = data.GetPolys()
+    count = polys.GetNumberOfCells() if polys is not None else 0
+    if count == 0 or data.GetNumberOfStrips() or data.GetPoints() is None:
+        return None
+    offsets = vtk_to_numpy(polys.GetOffsetsArray())
+    connectivity = vtk_to_numpy(polys.GetConnectivityArray())
+    pick = np.unique(np.linspace(0, count - 1, min(SAMPLE_TRIANGLES, count)).astype(int))
+    if np.any(offsets[pick + 1] - offsets[pick] < 3):
+        return None
+    corners = connectivity[offsets[pick, None] + np.arange(3)]
+    return vtk_to_numpy(data.GetPoints().GetData())[corners].astype(float)
+
+
+class FaceCulling:
+    """Culls ``actor``'s back faces while armed, where it changes no pixel.
+
+    Parameters
+    ----------
+    actor : vtkActor
+        The reflector.
+    renderer : vtkRenderer
+        Its renderer: the end of its render disarms.
+    """
+
+    def __init__(self, actor: vtkActor, renderer: vtkRenderer) -> None:
+        self.actor = actor
+        self.renderer = renderer
+        self.face: int | None = None
+        """The GL face culled while armed (``GL_BACK``, or ``GL_FRONT`` for a surface
+        wound inwards); None: nothing."""
+        self.culled_draws = 0
+        """Draws of the reflector with a face culled, so far."""
+        self._mapper = None
+        self._tags: tuple[int, int] = (0, 0)
+        self._enabled = False
+        self._state = None
+        # the observers hold a weak reference: they must not keep this alive
+        self._end_tag = renderer.AddObserver(
+            "EndEvent", functools.partial(_forward, weakref.ref(self), "disarm")
+        )
+
+    def arm(self, checks: SceneChecks) -> None:
+        """Decide, for the frame about to be drawn, which faces to cull (``checks``: the
+        reflector's last shape check), and cull them in its draws until it ends."""
+        self.face = None
+        face = self._face_to_cull(checks)
+        if face is None:
+            return
+        mapper = drawing_mapper(self.actor) or self._made_drawing_mapper()
+        if mapper is None:
+            return
+        if mapper is not self._mapper:
+            self._watch(mapper)
+        self._state = self.renderer.GetRenderWindow().GetState()
+        self.face = face
+
+    def _made_drawing_mapper(self):
+        """A ``vtkDataSetMapper`` makes the polygon mapper it draws with at its first
+        render: draw the reflector once into a 1x1 target to make it (the buffers it
+        uploads serve the frame's draws), so that the first frame culls as later ones do
+        and draws the same pixels."""
+        mapper = self.actor.GetMapper()
+        if mapper is None or not mapper.IsA("vtkDataSetMapper"):
+            return None
+        window = self.renderer.GetRenderWindow()
+        primer = vtk.vtkRenderer()
+        primer.SetRenderWindow(window)
+        primer.AutomaticLightCreationOff()
+        primer.SetErase(False)
+        primer.GetActiveCamera().DeepCopy(self.renderer.GetActiveCamera())
+        primer.AddViewProp(self.actor)
+        target = RenderTarget(window)
+        target.ensure_size(1, 1)
+        try:
+            with saved_framebuffers(window):
+                target.bind_for_drawing()
+                primer.Render()
+        finally:
+            detach_props(primer)
+            target.release()
+            self.renderer.GetActiveCamera().Modified()  # VTK re-sends the main camera
+        return drawing_mapper(self.actor)
+
+    def disarm(self) -> None:
+        """Draw every face again (the renderer's render has ended)."""
+        self.face = None
+
+    def release(self) -> None:
+        """Stop watching the mapper and the renderer."""
+        self.disarm()
+        self._watch(None)
+        if self._end_tag:
+            self.renderer.RemoveObserver(self._end_tag)
+            self._end_tag = 0
+
+    # -- the decision ----------------------------------------------------------------
+    def _face_to_cull(self, checks: SceneChecks) -> int | None:
+        actor, prop = self.actor, self.actor.GetProperty()
+        if not (checks.oriented and checks.convex):
+            return None
+        if (
+            prop.GetRepresentation() != vtk.VTK_SURFACE
+            or prop.GetEdgeVisibility()
+            or prop.GetBackfaceCulling()
+            or prop.GetFrontfaceCulling()
+            or actor.GetForceTranslucent()
+            or actor.HasTranslucentPolygonalGeometry()
+        ):
+            return None  # the user's own culling stands; a translucent one shows its back
+        if self.renderer.GetPass() is not None:
+            return None  # a pass may draw it from a light (shadow maps)
+        planes = actor.GetMapper().GetClippingPlanes()
+        if planes is not None and planes.GetNumberOfItems():
+            return None  # a clipped surface is open
+        data = mapper_input(actor)
+        if data is None or not data.IsA("vtkPolyData") or not checks.shape_current(data):
+            return None
+        bounds = np.asarray(actor.GetBounds(), float)
+        if not np.all(np.isfinite(bounds)) or not self._camera_outside(bounds):
+            return None
+        triangles = _sample_triangles(data)
+        if triangles is None:
+            return None
+        matrix = matrix_to_numpy(actor.GetMatrix())
+        world = triangles @ matrix[:3, :3].T + matrix[:3, 3]
+        sign = shape.winding_sign(world, 0.5 * (bounds[0::2] + bounds[1::2]))
+        if sign == 0:
+            return None
+        if self._camera_mirrored():
+            sign = -sign  # a mirroring camera transform turns the winding on screen
+        return GL_BACK if sign > 0 else GL_FRONT
+
+    def _camera_outside(self, bounds: np.ndarray) -> bool:
+        """Whether all of the box ``bounds`` lies beyond the camera's near plane (then the
+        camera is outside it, and the near plane opens nothing of it)."""
+        camera = self.renderer.GetActiveCamera()
+        eye = np.asarray(camera.GetPosition(), float)
+        direction = np.asarray(camera.GetDirectionOfProjection(), float)
+        corners = np.stack(np.meshgrid(*bounds.reshape(3, 2), indexing="ij"), -1).reshape(-1, 3)
+        depth = (corners - eye) @ direction
+        near = camera.GetClippingRange()[0]
+        return bool(np.min(depth) > near + 1e-6 * max(float(np.ptp(depth)), near))
+
+    def _camera_mirrored(self) -> bool:
+        # A plain camera's world-to-clip matrix has a negative determinant (VTK's
+        # projection turns the right-handed eye frame into left-handed clip space).
+        width, height = self.renderer.GetSize()
+        camera = self.renderer.GetActiveCamera()
+        composite = camera.GetCompositeProjectionTransformMatrix(width / max(height, 1), -1.0, 1.0)
+        return bool(np.linalg.det(matrix_to_numpy(composite)) > 0)
+
+    # -- the GL state around the mapper's draw -----------------------------------------
+    def _watch(self, mapper) -> None:
+        if self._mapper is not None:
+            for tag in self._tags:
+                self._mapper.RemoveObserver(tag)
+        self._mapper, self._tags = mapper, (0, 0)
+        if mapper is None:
+            return
+        me = weakref.ref(self)
+        self._tags = (
+            mapper.AddObserver("UpdateShaderEvent", functools.partial(_forward, me, "_draws")),
+            mapper.AddObserver("ProgressEvent", functools.partial(_forward, me, "_drawn")),
+        )
+
+    def _draws(self) -> None:
+        if self.face is not None:
+            self._state.vtkglCullFace(self.face)
+            self._state.vtkglEnable(GL_CULL_FACE)
+            if not self._enabled:
+                self.culled_draws += 1
+            self._enabled = True
+
+    def _drawn(self) -> None:
+        if self._enabled:
+            self._state.vtkglDisable(GL_CULL_FACE)
+            self._enabled = False
+
+
+def _forward(ref: weakref.ref, method: str, *_event) -> None:
+    """A VTK observer's call passed on to ``method`` of what ``ref`` still holds."""
+    target = ref()
+    if target is not None:
+        getattr(target, method)()
