@@ -125,19 +125,35 @@ class FaceCulling:
 
     def _made_drawing_mapper(self):
         """A ``vtkDataSetMapper`` makes the polygon mapper it draws with at its first
-        render: draw the reflector once into a 1x1 target to make it (the buffers it
-        uploads serve the frame's draws), so that the first frame culls as later ones do
-        and draws the same pixels."""
+        render: make it now, so that the first frame culls as later ones do and draws the
+        same pixels.
+
+        A stand-in actor with the reflector's mapper, property and texture (the buffers
+        it uploads are the ones the reflector's draws then use) but VTK's own program
+        without the property's textures (the reflector's program may be one the frame
+        never draws, whose compile would cost a cold start), drawn into a 1x1 target;
+        the reflector's shader property is then touched, so that its next draw builds
+        its own program again."""
         mapper = self.actor.GetMapper()
         if mapper is None or not mapper.IsA("vtkDataSetMapper"):
             return None
         window = self.renderer.GetRenderWindow()
+        stand_in = vtk.vtkActor()
+        stand_in.SetMapper(mapper)
+        stand_in.SetProperty(self.actor.GetProperty())
+        stand_in.SetTexture(self.actor.GetTexture())
+        stand_in.SetUserMatrix(self.actor.GetMatrix())
+        # VTK's program samples the property's textures (the reflection's maps among
+        # them) at texture coordinates a mirror need not have: none are sampled here
+        stand_in.GetShaderProperty().AddFragmentShaderReplacement(
+            "//VTK::TCoord::Impl", True, "", False
+        )
         primer = vtk.vtkRenderer()
         primer.SetRenderWindow(window)
         primer.AutomaticLightCreationOff()
         primer.SetErase(False)
         primer.GetActiveCamera().DeepCopy(self.renderer.GetActiveCamera())
-        primer.AddViewProp(self.actor)
+        primer.AddViewProp(stand_in)
         target = RenderTarget(window)
         target.ensure_size(1, 1)
         try:
@@ -147,6 +163,7 @@ class FaceCulling:
         finally:
             detach_props(primer)
             target.release()
+            self.actor.GetShaderProperty().Modified()
             self.renderer.GetActiveCamera().Modified()  # VTK re-sends the main camera
         return drawing_mapper(self.actor)
 

@@ -158,3 +158,23 @@ def test_a_deformation_that_turns_it_inside_out_is_followed(make_plotter, monkey
     np.testing.assert_array_equal(first, first_whole)
     np.testing.assert_array_equal(turned, turned_whole)
     assert culling.culled_draws > 0
+
+
+@pytest.mark.parametrize("method", ["auto", "spheremap"])
+def test_the_first_frame_culls_as_later_frames_do(make_plotter, method):
+    """A vtkDataSetMapper makes its polygon mapper at its first render: the culling makes
+    it before the reflector's first draw, so the first frame is the later frames' picture
+    (a back face that wins a silhouette pixel's depth test by rounding is not drawn in
+    either)."""
+    pl = make_plotter(window_size=(160, 120))
+    pl.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
+    actor = pl.add_mesh(_sphere(), dynamic_reflection={"method": method}, smooth_shading=True)
+    pl.camera_position = [(4, -4, 2.5), (0, 0, 0), (0, 0, 1)]
+    first = pl.screenshot()
+    culling = pl.reflections[actor].culling
+    assert culling.culled_draws > 0, "the first frame culled"
+    pl.camera.azimuth = 30.0
+    pl.render()
+    pl.camera.azimuth = 0.0
+    pl.render()
+    np.testing.assert_array_equal(pl.screenshot(), first)
