@@ -11,7 +11,10 @@ the per-round ratios.  Frames:
 
 ``pvenvmap bench`` reports ``default_still_over_plain``, ``default_drag_over_plain`` and
 ``default_orbit_over_spheremap`` (the default beside the seed's method);
-``benchmarks/still_frames.py`` prints every variant's.
+``benchmarks/still_frames.py`` prints every variant's, and each over ``plain_culled``: the
+plain scene with its sphere's back faces culled (``culling="back"``), as every reflection
+method culls a closed mirror's (:mod:`pvenvmap.render.face_culling`) and a plain actor does
+only when asked.
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ from .measure import frame_seconds
 
 VARIANTS = {
     "plain": False,
+    "plain_culled": None,
     "default": True,
     "spheremap": {"method": "spheremap"},
     "cubemap": {"method": "cubemap"},
@@ -39,8 +43,11 @@ def _plotter(options, *, window, resolution: int):
     mirror = pv.Sphere(radius=1.2, theta_resolution=resolution, phi_resolution=resolution // 2)
     if options is True:
         add_demo_scene(pl, mesh=mirror)
-    elif options is False:
-        pl.reflections.remove(add_demo_scene(pl, mesh=mirror, method="spheremap"))
+    elif options is False or options is None:
+        actor = add_demo_scene(pl, mesh=mirror, method="spheremap")
+        pl.reflections.remove(actor)
+        if options is None:
+            actor.prop.culling = "back"
     else:
         add_demo_scene(pl, mesh=mirror, method=options["method"])
     # close enough that the mirror fills about a fifth of the window
@@ -89,6 +96,10 @@ def measure(
         out[f"{name}_over_plain"] = float(np.median(t[name] / t["plain"]))
     if "default" in t and "spheremap" in t:
         out["default_over_spheremap"] = float(np.median(t["default"] / t["spheremap"]))
+    if "plain_culled" in t:
+        for name in names[1:]:
+            if name != "plain_culled":
+                out[f"{name}_over_plain_culled"] = float(np.median(t[name] / t["plain_culled"]))
     return out
 
 

@@ -83,8 +83,13 @@ def _mirrored_actor(_pl, actor):
     actor.scale = (-1.0, 1.0, 1.0)
 
 
-@pytest.mark.parametrize("setup", [_mirrored_camera, _mirrored_actor])
+def _parallel(pl, _actor):
+    pl.enable_parallel_projection()
+
+
+@pytest.mark.parametrize("setup", [_mirrored_camera, _mirrored_actor, _parallel])
 def test_a_mirroring_transform_turns_which_faces_are_culled(make_plotter, monkeypatch, setup):
+    """(And a parallel projection, which mirrors nothing, culls as a perspective one does.)"""
     culled, whole, draws = _with_and_without(make_plotter, monkeypatch, _sphere, setup=setup)
     assert draws > 0
     np.testing.assert_array_equal(culled, whole)
