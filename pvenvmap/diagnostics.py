@@ -113,8 +113,9 @@ class SceneChecks:
         """Warning causes the reflection's method gets right (``Method.exact_for``)."""
         self.self_seen = 0.0
         self.closed = True  # whether the last shape check found the surface closed
-        self.oriented = False  # closed, with its faces wound consistently
-        self.convex = False  # closed, and convex as far as its sampled tangent planes tell
+        self.winding: shape.WindingSample | None = None
+        """Which way the faces wind, where the last shape check found them closed and
+        wound consistently (:mod:`pvenvmap.render.face_culling` culls by it)."""
         self.centre_enclosed = False  # and the centre of its bounds shut in by it
         self._shape = ShapeCheck()
 
@@ -167,11 +168,14 @@ class SceneChecks:
         centre = np.asarray(surface.center)
         surface.points = surface.points - centre
         faces = surface.regular_faces
-        self.oriented = shape.is_closed_and_oriented(faces, surface.n_points)
-        self.closed = self.oriented or shape.is_closed(faces)
+        oriented = shape.is_closed_and_oriented(faces, surface.n_points)
+        self.closed = oriented or shape.is_closed(faces)
         normals = surface.point_data["Normals"]
-        self.convex = self.closed and shape.seen_convex(surface.points, normals)
-        if self.convex:
+        convex = self.closed and shape.seen_convex(surface.points, normals)
+        self.winding = None
+        if oriented:
+            self.winding = shape.WindingSample(surface.points, faces, convex=convex)
+        if convex:
             # A closed convex surface never sees itself and holds its centre: no rays
             # to cast, and no locator to build for them (0.12 s for a million triangles).
             self.self_seen = 0.0

@@ -205,6 +205,18 @@ def is_closed_and_oriented(faces: ArrayLike, point_count: int) -> bool:
     return bool(total == 0)
 
 
+def _corner_volumes(triangles: np.ndarray, centre: np.ndarray) -> np.ndarray:
+    """(t,) signed volumes (times 6) of the tetrahedra ``centre`` makes with each triangle
+    (t, 3, 3); 0 where one is within rounding of flat (it says nothing of its winding)."""
+    t = np.asarray(triangles, float) - np.asarray(centre, float)
+    if len(t) == 0:
+        return np.zeros(0)
+    volumes = np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2]))
+    scale = float(np.max(np.abs(t))) ** 3
+    volumes[~np.isfinite(volumes) | (np.abs(volumes) <= 1e-12 * scale)] = 0.0
+    return volumes
+
+
 def winding_sign(triangles: ArrayLike, centre: ArrayLike) -> int:
     """Which way a sample of a surface's triangles winds about a point inside it.
 
@@ -232,22 +244,124 @@ def winding_sign(triangles: ArrayLike, centre: ArrayLike) -> int:
     >>> winding_sign(corners, np.zeros(3)), winding_sign(corners[:, ::-1], np.zeros(3))
     (1, -1)
     """
-    t = np.asarray(triangles, float) - np.asarray(centre, float)
-    if len(t) == 0:
-        return 0
-    volumes = np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2]))
-    scale = np.max(np.abs(t)) ** 3
-    if not np.all(np.isfinite(volumes)) or not scale > 0:
-        return 0
-    # a sliver's volume within rounding of 0 says nothing of its winding
-    tiny = np.abs(volumes) <= 1e-12 * scale
-    if np.any(tiny):
-        return 0
-    if np.all(volumes > 0):
+    volumes = _corner_volumes(np.asarray(triangles, float), np.asarray(centre, float))
+    if len(volumes) and np.all(volumes > 0):
         return 1
-    if np.all(volumes < 0):
+    if len(volumes) and np.all(volumes < 0):
         return -1
     return 0
+
+
+def signed_volume(points: ArrayLike, faces: ArrayLike) -> float:
+    """The volume a closed surface encloses, positive when its faces wind outwards
+    (counter-clockwise seen from outside), negative when inwards.
+
+    Parameters
+    ----------
+    points : (v, 3) float
+    faces : (t, k) int
+        Each face fanned from its first corner.
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from pvenvmap.geometry.shape import signed_volume
+    >>> tetrahedron = np.array([[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]])
+    >>> corners = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    >>> inwards = tetrahedron[:, ::-1]
+    >>> round(signed_volume(corners, tetrahedron), 6), round(signed_volume(corners, inwards), 6)
+    (0.166667, -0.166667)
+    """
+    points = np.asarray(points, float)
+    faces = np.asarray(faces)
+    if faces.size == 0:
+        return 0.0
+    first = points[faces[:, 0]]
+    total = 0.0
+    for j in range(1, faces.shape[1] - 1):
+        total += float(np.sum(first * np.cross(points[faces[:, j]], points[faces[:, j + 1]])))
+    return total / 6.0
+
+
+WINDING_SAMPLE = 256
+"""Faces whose winding a :class:`WindingSample` follows."""
+
+WINDING_AGREEMENT = 0.9
+"""The fraction of a :class:`WindingSample`'s faces that must wind as they did (or all but
+this fraction the other way) for the surface's winding to be known."""
+
+
+class WindingSample:
+    """Which way a closed, consistently wound surface's faces wind, followed cheaply.
+
+    A deformation changes the points, not the faces: the faces wind outwards still unless
+    the surface was turned inside out (its points mirrored), which turns the winding of
+    every face about the surface's centre.  An even sample of the faces is remembered with
+    the sign of its volume about the centre (:func:`winding_sign`'s measure) and which way
+    the whole surface winds (:func:`signed_volume`'s sign, or, for a convex surface, the
+    sample's own unanimous sign); :meth:`outward` compares the sample now with then.
+
+    Parameters
+    ----------
+    points : (v, 3) float
+    faces : (t, k) int
+        Closed and consistently wound (:func:`is_closed_and_oriented`).
+    convex : bool
+        Whether the surface is known convex (its sample then says which way it winds
+        unless it disagrees, and the volume is not summed).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from pvenvmap.geometry.shape import WindingSample
+    >>> tetrahedron = np.array([[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]])
+    >>> corners = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    >>> sample = WindingSample(corners, tetrahedron, convex=False)
+    >>> centre = np.full(3, 0.5)
+    >>> now = corners[sample.ids]
+    >>> sample.outward(now, centre), sample.outward(-now, -centre)  # turned inside out
+    (1, -1)
+    """
+
+    def __init__(self, points: ArrayLike, faces: ArrayLike, *, convex: bool) -> None:
+        points = np.asarray(points, float)
+        faces = np.asarray(faces)
+        pick = np.unique(np.linspace(0, len(faces) - 1, min(WINDING_SAMPLE, len(faces))))
+        self.ids = faces[pick.astype(int), :3].astype(np.int64)
+        """(s, 3) int: the sampled faces' first three corners."""
+        centre = 0.5 * (points.min(axis=0) + points.max(axis=0))
+        self.signs = np.sign(_corner_volumes(points[self.ids], centre))
+        """(s,) float: each sampled face's winding about the centre then (0: flat)."""
+        unanimous = np.all(self.signs == self.signs[0]) and self.signs[0] != 0
+        if convex and unanimous:
+            self.winding = int(self.signs[0])
+        else:
+            self.winding = int(np.sign(signed_volume(points, faces)))
+        """+1: the faces wound outwards then; -1: inwards; 0: not known."""
+
+    def outward(self, corners: ArrayLike, centre: ArrayLike) -> int:
+        """+1 if the faces wind outwards now, -1 if inwards, 0 if the sample cannot tell.
+
+        ``corners`` (s, 3, 3) float are the sampled faces' corners now (the surface's points
+        at :attr:`ids`, in the frame that decides), ``centre`` (3,) the centre of the
+        surface's bounds now."""
+        corners = np.asarray(corners, float)
+        if self.winding == 0 or corners.shape != (*self.ids.shape, 3):
+            return 0
+        now = np.sign(_corner_volumes(corners, centre))
+        counted = (now != 0) & (self.signs != 0)
+        if not np.any(counted):
+            return 0
+        agree = float(np.mean(now[counted] == self.signs[counted]))
+        if agree >= WINDING_AGREEMENT:
+            return self.winding
+        if agree <= 1.0 - WINDING_AGREEMENT:
+            return -self.winding
+        return 0
 
 
 def _mix64(x: np.ndarray) -> np.ndarray:

@@ -5,12 +5,12 @@ triangles is drawn twice a frame (its rays for the search, then the main view). 
 from outside, a closed surface whose faces are wound consistently hides each face turned
 away from the camera behind one turned towards it, so culling the back faces changes no
 pixel and drops half of what is set up.  :class:`FaceCulling` culls them where that is
-known to hold: the last shape check found the surface closed, consistently wound and
-convex (:mod:`pvenvmap.diagnostics`), a sample of its triangles winds one way about its
-centre now (:func:`pvenvmap.geometry.shape.winding_sign`: a deformation that turns it
-inside out is seen), the camera and its near plane are outside its bounds, it is opaque,
-drawn as a surface, not clipped, and no render pass (shadows, SSAO) draws it from
-elsewhere.
+known to hold: the last shape check found the surface closed and consistently wound
+(:mod:`pvenvmap.diagnostics`), its faces wind the way they did then or all the other way
+(:class:`pvenvmap.geometry.shape.WindingSample`: a deformation that turns it inside out,
+or a mirroring matrix, is seen), the camera and its near plane are outside its bounds, it
+is opaque, drawn as a surface, not clipped, and no render pass (shadows, SSAO) draws it
+from elsewhere.
 
 VTK culls through the actor's property, which is the user's, and whose modification time
 keys VTK's shaders and the other reflectors' captures.  So the culling is set on the GL
@@ -31,7 +31,6 @@ from typing import TYPE_CHECKING
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
-from ..geometry import shape
 from . import vtk_classes as vtk
 from .actor_data import mapper_input, matrix_to_numpy
 from .cube_capture import detach_props
@@ -46,9 +45,6 @@ GL_CULL_FACE = 0x0B44
 GL_FRONT = 0x0404
 GL_BACK = 0x0405
 
-SAMPLE_TRIANGLES = 256
-"""Triangles whose winding about the centre is checked each frame (a fixed, even spread)."""
-
 
 def drawing_mapper(actor: vtkActor) -> vtkMapper | None:
     """The OpenGL polygon mapper that draws ``actor``: its own mapper, or the one a
@@ -62,22 +58,6 @@ def drawing_mapper(actor: vtkActor) -> vtkMapper | None:
     if mapper.IsA("vtkCompositePolyDataMapper"):
         return None
     return mapper
-
-
-def _sample_triangles(data) -> np.ndarray | None:
-    """(t, 3, 3) float: the first three corners of an even spread of ``data``'s polygons,
-    in its own coordinates (None: no polygons, or strips, whose winding alternates)."""
-    polys = data.GetPolys()
-    count = polys.GetNumberOfCells() if polys is not None else 0
-    if count == 0 or data.GetNumberOfStrips() or data.GetPoints() is None:
-        return None
-    offsets = vtk_to_numpy(polys.GetOffsetsArray())
-    connectivity = vtk_to_numpy(polys.GetConnectivityArray())
-    pick = np.unique(np.linspace(0, count - 1, min(SAMPLE_TRIANGLES, count)).astype(int))
-    if np.any(offsets[pick + 1] - offsets[pick] < 3):
-        return None
-    corners = connectivity[offsets[pick, None] + np.arange(3)]
-    return vtk_to_numpy(data.GetPoints().GetData())[corners].astype(float)
 
 
 class FaceCulling:
@@ -182,8 +162,8 @@ class FaceCulling:
     # -- the decision ----------------------------------------------------------------
     def _face_to_cull(self, checks: SceneChecks) -> int | None:
         actor, prop = self.actor, self.actor.GetProperty()
-        if not (checks.oriented and checks.convex):
-            return None
+        if checks.winding is None:
+            return None  # open, or its faces wound both ways
         if (
             prop.GetRepresentation() != vtk.VTK_SURFACE
             or prop.GetEdgeVisibility()
@@ -204,12 +184,15 @@ class FaceCulling:
         bounds = np.asarray(actor.GetBounds(), float)
         if not np.all(np.isfinite(bounds)) or not self._camera_outside(bounds):
             return None
-        triangles = _sample_triangles(data)
-        if triangles is None:
+        if data.GetNumberOfStrips() or data.GetPoints() is None:
+            return None  # a strip's triangles alternate their winding
+        points = vtk_to_numpy(data.GetPoints().GetData())
+        ids = checks.winding.ids
+        if len(points) <= int(ids.max(initial=-1)):
             return None
         matrix = matrix_to_numpy(actor.GetMatrix())
-        world = triangles @ matrix[:3, :3].T + matrix[:3, 3]
-        sign = shape.winding_sign(world, 0.5 * (bounds[0::2] + bounds[1::2]))
+        corners = points[ids].astype(float) @ matrix[:3, :3].T + matrix[:3, 3]
+        sign = checks.winding.outward(corners, 0.5 * (bounds[0::2] + bounds[1::2]))
         if sign == 0:
             return None
         if self._camera_mirrored():

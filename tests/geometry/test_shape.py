@@ -131,3 +131,46 @@ def test_a_quad_mesh_is_oriented_as_pyvista_winds_it():
     corners = sphere.points[sphere.regular_faces]
     assert shape.is_closed_and_oriented(sphere.regular_faces, sphere.n_points)
     assert shape.winding_sign(corners, sphere.center) == 1  # outwards, as VTK draws front faces
+
+
+def _outward_hull(n, seed):
+    points = np.random.default_rng(seed).normal(size=(n, 3))
+    hull = ConvexHull(points)
+    triangles = hull.simplices.copy()
+    corners = points[triangles]
+    normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    inside = points[hull.vertices].mean(0)
+    inward = np.einsum("ij,ij->i", normal, corners[:, 0] - inside) < 0
+    triangles[inward] = triangles[inward, ::-1]
+    return points, triangles, hull
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(8, 200), st.integers(0, 2**32 - 1), st.floats(-1.0, 1.0))
+def test_the_signed_volume_is_the_hulls_and_its_sign_the_winding(n, seed, shift):
+    points, triangles, hull = _outward_hull(n, seed)
+    points = points + shift * 10.0  # the volume does not depend on where the origin is
+    np.testing.assert_allclose(shape.signed_volume(points, triangles), hull.volume, rtol=1e-9)
+    np.testing.assert_allclose(shape.signed_volume(points, triangles[:, ::-1]), -hull.volume)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(8, 200), st.integers(0, 2**32 - 1), st.booleans(), st.floats(0.0, 0.05))
+def test_a_winding_sample_follows_a_surface_turned_inside_out(n, seed, convex, wobble):
+    points, triangles, _ = _outward_hull(n, seed)
+    sample = shape.WindingSample(points, triangles, convex=convex)
+    assert sample.winding == 1
+    rng = np.random.default_rng(seed + 2)
+    rotation, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    rotation *= np.sign(np.linalg.det(rotation))  # a proper rotation
+    moved = points @ rotation.T * 2.0 + 5.0 + wobble * rng.normal(size=points.shape)
+
+    def outward(p):
+        return sample.outward(p[sample.ids], 0.5 * (p.min(axis=0) + p.max(axis=0)))
+
+    assert outward(moved) in (1, 0)  # a wobble may leave it unsure, never wrong
+    assert outward(points) == 1
+    assert outward(-points) == -1  # mirrored through a point
+    assert outward(points * np.array([-1.0, 1.0, 1.0])) == -1  # mirrored in a plane
+    inwards = shape.WindingSample(points, triangles[:, ::-1], convex=convex)
+    assert inwards.winding == -1

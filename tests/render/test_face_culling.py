@@ -128,23 +128,37 @@ def test_nothing_is_culled_where_a_back_face_could_show(make_plotter, setup):
     assert pl.reflections[actor].culling.culled_draws == 0
 
 
-@pytest.mark.parametrize(
-    "mesh",
-    [
-        pv.Sphere().clip(normal="z"),  # open
-        pv.ParametricTorus(ringradius=0.8, crosssectionradius=0.3),  # closed, not convex
-    ],
-    ids=["open", "torus"],
-)
-def test_an_open_or_concave_surface_is_drawn_whole(make_plotter, mesh):
+def test_an_open_surface_is_drawn_whole(make_plotter):
     import warnings
 
     import pvenvmap
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", pvenvmap.ReflectionAccuracyWarning)
-        pl, actor, _ = _scene(make_plotter, mesh.copy())
+        pl, actor, _ = _scene(make_plotter, pv.Sphere().clip(normal="z"))
+    assert pl.reflections[actor].checks.winding is None
     assert pl.reflections[actor].culling.culled_draws == 0
+
+
+def _torus():
+    # closed once its seam's points are merged; concave, and not star-shaped about its centre
+    return pv.ParametricTorus(ringradius=0.8, crosssectionradius=0.3).clean()
+
+
+def _torus_inside_out():
+    torus = _torus()
+    torus.points = -torus.points
+    return torus
+
+
+@pytest.mark.filterwarnings("ignore::pvenvmap.ReflectionAccuracyWarning")
+@pytest.mark.parametrize("make_mesh", [_torus, _torus_inside_out])
+def test_a_closed_concave_surface_is_culled_and_looks_the_same(
+    make_plotter, monkeypatch, make_mesh
+):
+    culled, whole, draws = _with_and_without(make_plotter, monkeypatch, make_mesh)
+    assert draws > 0
+    np.testing.assert_array_equal(culled, whole)
 
 
 def test_a_deformation_that_turns_it_inside_out_is_followed(make_plotter, monkeypatch):
