@@ -103,7 +103,7 @@ class FaceCulling:
         self._state = self.renderer.GetRenderWindow().GetState()
         self.face = face
 
-    def _made_drawing_mapper(self):
+    def _made_drawing_mapper(self) -> vtkMapper | None:
         """A ``vtkDataSetMapper`` makes the polygon mapper it draws with at its first
         render: make it now, so that the first frame culls as later ones do and draws the
         same pixels.
