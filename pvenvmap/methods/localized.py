@@ -375,14 +375,15 @@ class LocalizedMethod(CubeMapMethod):
         size = max(job.face_size // BACK_DIVISOR, 16)
         if self.options.decimate:
             far = self._back_proxies.select(far, job.centroid, size)
+        # (name, props, capture, distance map, before each face, whether only its depths
+        # are used: then a recapture for the lights alone has nothing to draw)
         layers = (
-            (far, self.back_capture, self.back_distance, job.before_view),
+            ("back", far, self.back_capture, self.back_distance, job.before_view, False),
             # stand-ins only: no other reflector's lookup to turn to the face cameras
-            (shells, self.shell_capture, self.shell_distance, None),
+            ("shell", shells, self.shell_capture, self.shell_distance, None, True),
         )
         fars = []
-        named = zip(("back", "shell"), layers, strict=True)
-        for name, (props, capture, distance, before_face) in named:
+        for name, props, capture, distance, before_face, depths_only in layers:
             if not props:
                 distance.target.ensure_size(1, 1)
                 distance.target.clear((1.0, 1.0, 1.0))
@@ -395,8 +396,8 @@ class LocalizedMethod(CubeMapMethod):
             if job.geometry_key is not None:
                 key = (job.geometry_key, tuple(p.__this__ for p in props), size, scale)
             kept = self._layer_keys.get(name)
-            if name == "shell" and key is not None and kept is not None and kept[0] == key:
-                fars.append(kept[1])  # depths only, and the same: nothing to draw
+            if depths_only and key is not None and kept is not None and kept[0] == key:
+                fars.append(kept[1])  # the same depths: nothing to draw
                 continue
             clip = clipping_range(job.centroid, [p.GetBounds() for p in props], scale=scale)
             capture.capture(

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pyvista as pv
@@ -264,15 +264,15 @@ def surface_distance(prop: vtkProp3D, point: ArrayLike) -> float:
     from . import vtk_classes as vtk
 
     point = np.asarray(point, dtype=float)
-    surface = far_side_surface(prop) if prop.IsA("vtkActor") else None
-    if surface is None:
+    kept = _far_side_entry(prop) if prop.IsA("vtkActor") else None
+    if kept is None or kept[0] is None:
         return shape.bounds_distance(point, prop.GetBounds())
-    locator = _surface_locators.get(id(surface))
+    surface, locator = kept
     if locator is None:
         locator = vtk.vtkCellLocator()
         locator.SetDataSet(surface)
         locator.BuildLocator()
-        _surface_locators[id(surface)] = locator
+        kept[1] = locator
     closest = [0.0, 0.0, 0.0]
     locator.FindClosestPoint(list(point), closest, vtk.mutable(0), vtk.mutable(0), vtk.mutable(0.0))
     return float(np.linalg.norm(np.asarray(closest) - point))
@@ -338,8 +338,8 @@ def redraw_key(prop: vtkProp3D) -> tuple:
 FAR_SIDE_CELLS = 2_000_000
 """The most triangles the far-side surfaces kept between calls hold together."""
 
-_far_side_surfaces: dict[tuple, pv.PolyData | None] = {}  # oldest first
-_surface_locators: dict[int, Any] = {}  # id() of a kept surface -> its vtkCellLocator
+_far_sides: dict[tuple, list] = {}
+"""By key, oldest first: ``[surface, its vtkCellLocator or None until asked for]``."""
 
 
 def far_side_surface(actor: vtkActor) -> pv.PolyData | None:
@@ -348,27 +348,30 @@ def far_side_surface(actor: vtkActor) -> pv.PolyData | None:
     Every reflector near an actor needs its far side (sixteen mirror spheres on a floor
     built the floor's 16 times on their first frame, 0.23 s); the surfaces are kept, by the
     actor's :func:`change_key`, up to :data:`FAR_SIDE_CELLS` triangles (the oldest go
-    first).  Copies of the actor's data only: nothing of the actor itself is held.
+    first), each with the locator :func:`surface_distance` builds for it.  Copies of the
+    actor's data only: nothing of the actor itself is held.
 
     Returns
     -------
     pyvista.PolyData or None
         None when the actor draws no single data set with cells.
     """
+    return _far_side_entry(actor)[0]
+
+
+def _far_side_entry(actor: vtkActor) -> list:
     key = (_address(actor), *change_key(actor))
-    if key in _far_side_surfaces:
-        surface = _far_side_surfaces.pop(key)
-        _far_side_surfaces[key] = surface  # the most recently used
-        return surface
-    surface = _world_triangles(actor)
-    _far_side_surfaces[key] = surface
-    total = sum(s.n_cells for s in _far_side_surfaces.values() if s is not None)
-    while total > FAR_SIDE_CELLS and len(_far_side_surfaces) > 1:
-        oldest = next(iter(_far_side_surfaces))
-        dropped = _far_side_surfaces.pop(oldest)
+    if key in _far_sides:
+        entry = _far_sides.pop(key)
+        _far_sides[key] = entry  # the most recently used
+        return entry
+    entry = [_world_triangles(actor), None]
+    _far_sides[key] = entry
+    total = sum(e[0].n_cells for e in _far_sides.values() if e[0] is not None)
+    while total > FAR_SIDE_CELLS and len(_far_sides) > 1:
+        dropped = _far_sides.pop(next(iter(_far_sides)))[0]
         total -= dropped.n_cells if dropped is not None else 0
-        _surface_locators.pop(id(dropped), None)
-    return surface
+    return entry
 
 
 def _world_triangles(actor: vtkActor) -> pv.PolyData | None:
