@@ -242,8 +242,7 @@ class ShapeCheck:
         if data.IsA("vtkPolyData"):
             for cells in (data.GetPolys(), data.GetStrips()):
                 ids = vtk_to_numpy(cells.GetConnectivityArray())
-                pick = np.linspace(0, len(ids) - 1, min(64, len(ids))).astype(int)
-                key.append((len(ids), ids[pick].tobytes()))
+                key.append((len(ids), ids[shape.even_sample(len(ids), 64)].tobytes()))
         else:
             key.append(data.GetMTime())
         return tuple(key)
@@ -269,7 +268,7 @@ class ShapeCheck:
         self._topology = self._topology_key(data)
         self._data_mtime = data.GetMTime()
         n = data.GetNumberOfPoints()
-        self._sample = np.unique(np.linspace(0, n - 1, min(200, n)).astype(int))
+        self._sample = shape.even_sample(n, 200)
         self._closed = closed
         self._score = self._sample_score(data) or 0.0
 

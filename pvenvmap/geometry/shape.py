@@ -33,6 +33,19 @@ again is an inside that no camera outside can see (a sphere with a hole, a
 scanned model open at its base); it is left out of the concavity check."""
 
 
+def even_sample(count: int, at_most: int) -> np.ndarray:
+    """(k,) int: ``min(count, at_most)`` indices spread evenly over ``range(count)``, its
+    first and last among them (deterministic, so that a sample taken twice is the same).
+
+    Examples
+    --------
+    >>> from pvenvmap.geometry.shape import even_sample
+    >>> even_sample(10, 4).tolist(), even_sample(3, 8).tolist()
+    ([0, 3, 6, 9], [0, 1, 2])
+    """
+    return np.linspace(0, count - 1, min(count, at_most)).astype(int)
+
+
 def bounds_distance(point: ArrayLike, bounds: ArrayLike | None) -> float:
     """Distance from ``point`` to an axis-aligned box (0 inside; inf if empty or ``None``:
     a prop without bounds, such as a skybox, is infinitely far)."""
@@ -87,7 +100,7 @@ def self_visibility(
         return 0.0
     # Evenly spaced vertices and a fixed hash for the tilts: deterministic, and
     # numpy.random's import stays off the first frame (docs/performance.md).
-    pick = np.unique(np.linspace(0, len(vertices) - 1, min(samples, len(vertices))).astype(int))
+    pick = even_sample(len(vertices), samples)
     n, pick = _unit_rows(normals[pick], pick)  # degenerate triangles leave zero normals
     if len(pick) == 0:
         return 0.0
@@ -163,7 +176,7 @@ def is_closed_and_oriented(faces: ArrayLike, point_count: int) -> bool:
     products of two fixed random hashes of the point ids): the term is antisymmetric, so
     the sum is 0 when each edge's reverse is met as often as itself, and a lone or
     doubled direction leaves a remainder but by a chance of about 2**-64.  It costs less
-    than :func:`is_closed` (a million triangles: 0.07 s), which it implies.
+    than :func:`is_closed` (a million triangles: 0.05 s against 0.11), which it implies.
 
     Parameters
     ----------
@@ -244,11 +257,13 @@ def winding_sign(triangles: ArrayLike, centre: ArrayLike) -> int:
     >>> winding_sign(corners, np.zeros(3)), winding_sign(corners[:, ::-1], np.zeros(3))
     (1, -1)
     """
-    volumes = _corner_volumes(np.asarray(triangles, float), np.asarray(centre, float))
-    if len(volumes) and np.all(volumes > 0):
-        return 1
-    if len(volumes) and np.all(volumes < 0):
-        return -1
+    return _unanimous(np.sign(_corner_volumes(np.asarray(triangles, float), centre)))
+
+
+def _unanimous(signs: np.ndarray) -> int:
+    """The sign every one of ``signs`` (+1, -1 or 0) has, or 0 if they differ or are none."""
+    if len(signs) and np.all(signs == signs[0]):
+        return int(signs[0])
     return 0
 
 
@@ -330,15 +345,14 @@ class WindingSample:
     def __init__(self, points: ArrayLike, faces: ArrayLike, *, convex: bool) -> None:
         points = np.asarray(points, float)
         faces = np.asarray(faces)
-        pick = np.unique(np.linspace(0, len(faces) - 1, min(WINDING_SAMPLE, len(faces))))
-        self.ids = faces[pick.astype(int), :3].astype(np.int64)
+        self.ids = faces[even_sample(len(faces), WINDING_SAMPLE), :3].astype(np.int64)
         """(s, 3) int: the sampled faces' first three corners."""
         centre = 0.5 * (points.min(axis=0) + points.max(axis=0))
         self.signs = np.sign(_corner_volumes(points[self.ids], centre))
         """(s,) float: each sampled face's winding about the centre then (0: flat)."""
-        unanimous = np.all(self.signs == self.signs[0]) and self.signs[0] != 0
+        unanimous = _unanimous(self.signs)  # winding_sign's answer for the sample
         if convex and unanimous:
-            self.winding = int(self.signs[0])
+            self.winding = unanimous
         else:
             self.winding = int(np.sign(signed_volume(points, faces)))
         """+1: the faces wound outwards then; -1: inwards; 0: not known."""
@@ -494,12 +508,11 @@ def seen_convex(
     normals = np.asarray(normals, float)
     if len(points) < 2:
         return True
-    pick = np.unique(np.linspace(0, len(points) - 1, min(planes, len(points))).astype(int))
+    pick = even_sample(len(points), planes)
     n, pick = _unit_rows(normals[pick], pick)
     if len(pick) == 0:
         return False  # no normals to test with: leave it to the ray casts
-    spread = np.linspace(0, len(points) - 1, min(against, len(points))).astype(int)
-    tested = points[np.unique(spread)]
+    tested = points[even_sample(len(points), against)]
     extent = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0))) or 1.0
     limit = tolerance * extent
     front, _ = _tangent_heights(points[pick], n, tested, stop_above=limit)

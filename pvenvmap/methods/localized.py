@@ -36,6 +36,7 @@ from ..geometry.sizing import clipping_range
 from ..render import screen_cache, surface_shader
 from ..render.actor_data import (
     change_key,
+    composite_matrix,
     far_side_actor,
     matrix_to_numpy,
     surface_distance,
@@ -321,9 +322,8 @@ class LocalizedMethod(CubeMapMethod):
         viewport = (int(x0), int(y0), int(width), int(height))
         if tuple(self.window.GetTileScale()) != (1, 1):
             return viewport
-        camera = self.renderer.GetActiveCamera()
-        composite = camera.GetCompositeProjectionTransformMatrix(width / max(height, 1), -1.0, 1.0)
-        return screen_rect(self.actor.GetBounds(), matrix_to_numpy(composite), viewport)
+        composite = matrix_to_numpy(composite_matrix(self.renderer))
+        return screen_rect(self.actor.GetBounds(), composite, viewport)
 
     def _use(self, program: str) -> None:
         if program != self.program:

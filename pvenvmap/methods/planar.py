@@ -21,6 +21,7 @@ from vtkmodules.vtkCommonMath import vtkMatrix4x4
 
 from ..diagnostics import ReflectionAccuracyWarning
 from ..geometry import mirror
+from ..geometry.shape import even_sample
 from ..render import surface_shader
 from ..render import vtk_classes as vtk
 from ..render.actor_data import change_key, mapper_input, matrix_to_numpy, world_surface
@@ -397,7 +398,7 @@ def _outline(points: np.ndarray, limit: int = 4096) -> np.ndarray:
     sample plus the corners of its bounding box when there are many."""
     if len(points) <= limit:
         return points
-    pick = np.linspace(0, len(points) - 1, limit).astype(int)
+    pick = even_sample(len(points), limit)
     lo, hi = points.min(axis=0), points.max(axis=0)
     corners = np.array(np.meshgrid(*zip(lo, hi, strict=True))).reshape(3, -1).T
     return np.vstack([points[pick], corners])

@@ -36,10 +36,17 @@ def camera_matrices(renderer: vtkRenderer) -> tuple[np.ndarray, np.ndarray]:
     composite : (4, 4) float
     view : (4, 4) float
     """
+    composite = composite_matrix(renderer)
+    view = renderer.GetActiveCamera().GetViewTransformMatrix()
+    return matrix_to_numpy(composite), matrix_to_numpy(view)
+
+
+def composite_matrix(renderer: vtkRenderer) -> vtkMatrix4x4:
+    """The renderer's camera's world-to-NDC matrix at the renderer's aspect (VTK's own,
+    not a copy: read it before the camera changes)."""
     width, height = renderer.GetSize()
     camera = renderer.GetActiveCamera()
-    composite = camera.GetCompositeProjectionTransformMatrix(width / height, -1.0, 1.0)
-    return matrix_to_numpy(composite), matrix_to_numpy(camera.GetViewTransformMatrix())
+    return camera.GetCompositeProjectionTransformMatrix(width / max(height, 1), -1.0, 1.0)
 
 
 def touch_cameras(render_window: vtkRenderWindow) -> None:

@@ -32,7 +32,7 @@ import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from . import vtk_classes as vtk
-from .actor_data import mapper_input, matrix_to_numpy
+from .actor_data import composite_matrix, mapper_input, matrix_to_numpy
 from .cube_capture import detach_props
 from .framebuffers import RenderTarget, saved_framebuffers
 
@@ -79,6 +79,8 @@ class FaceCulling:
         wound inwards); None: nothing."""
         self.culled_draws = 0
         """Draws of the reflector with a face culled, so far."""
+        self._decided: int | None = None  # the last decision, and its key
+        self._decided_for: tuple | None = None
         self._mapper = None
         self._tags: tuple[int, int] = (0, 0)
         self._enabled = False
@@ -92,7 +94,12 @@ class FaceCulling:
         """Decide, for the frame about to be drawn, which faces to cull (``checks``: the
         reflector's last shape check), and cull them in its draws until it ends."""
         self.face = None
-        face = self._face_to_cull(checks)
+        # What the decision reads, by modification time: a frame where none of it changed
+        # (an idle one) reuses it (deciding costs about 0.4 ms a reflector)
+        key = self._decision_key(checks)
+        if key != self._decided_for:
+            self._decided, self._decided_for = self._face_to_cull(checks), key
+        face = self._decided
         if face is None:
             return
         mapper = drawing_mapper(self.actor) or self._made_drawing_mapper()
@@ -160,6 +167,21 @@ class FaceCulling:
             self._end_tag = 0
 
     # -- the decision ----------------------------------------------------------------
+    def _decision_key(self, checks: SceneChecks) -> tuple:
+        actor, mapper = self.actor, self.actor.GetMapper()
+        data = mapper.GetInputDataObject(0, 0) if mapper is not None else None
+        texture = actor.GetTexture()
+        return (
+            actor.GetMTime(),  # placement, forced translucency
+            actor.GetProperty().GetMTime(),  # opacity, representation, edges, culling
+            texture.GetMTime() if texture is not None else None,
+            mapper.GetMTime() if mapper is not None else None,  # clipping planes, colours
+            None if data is None else (data.__this__, data.GetMTime()),
+            self.renderer.GetActiveCamera().GetMTime(),  # eye, near plane, transforms
+            None if self.renderer.GetPass() is None else self.renderer.GetPass().__this__,
+            id(checks.winding),  # a shape check since
+        )
+
     def _face_to_cull(self, checks: SceneChecks) -> int | None:
         actor, prop = self.actor, self.actor.GetProperty()
         if checks.winding is None:
@@ -213,10 +235,7 @@ class FaceCulling:
     def _camera_mirrored(self) -> bool:
         # A plain camera's world-to-clip matrix has a negative determinant (VTK's
         # projection turns the right-handed eye frame into left-handed clip space).
-        width, height = self.renderer.GetSize()
-        camera = self.renderer.GetActiveCamera()
-        composite = camera.GetCompositeProjectionTransformMatrix(width / max(height, 1), -1.0, 1.0)
-        return bool(np.linalg.det(matrix_to_numpy(composite)) > 0)
+        return bool(np.linalg.det(matrix_to_numpy(composite_matrix(self.renderer))) > 0)
 
     # -- the GL state around the mapper's draw -----------------------------------------
     def _watch(self, mapper) -> None:

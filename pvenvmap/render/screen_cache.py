@@ -22,7 +22,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from . import vtk_classes as vtk
-from .actor_data import change_key
+from .actor_data import change_key, composite_matrix
 from .cube_capture import detach_props
 from .framebuffers import RenderTarget, clear_rect, saved_framebuffers
 
@@ -59,16 +59,13 @@ def view_key(renderer: vtkRenderer, actor: vtkActor) -> tuple:
     shading (not its shader program, which the cache itself swaps, nor its colours, which
     the main view mixes in live)."""
     window = renderer.GetRenderWindow()
-    width, height = renderer.GetSize()
-    camera = renderer.GetActiveCamera()
-    composite = camera.GetCompositeProjectionTransformMatrix(width / max(height, 1), -1.0, 1.0)
     return (
         tuple(window.GetActualSize()),
         tuple(renderer.GetViewport()),
         tuple(window.GetTileViewport()),
         tuple(window.GetTileScale()),
-        tuple(composite.GetData()),
-        bool(camera.GetParallelProjection()),
+        tuple(composite_matrix(renderer).GetData()),
+        bool(renderer.GetActiveCamera().GetParallelProjection()),
         change_key(actor),
         actor.GetProperty().GetInterpolation(),
         actor.GetProperty().GetRepresentation(),

@@ -197,3 +197,30 @@ def test_the_first_frame_culls_as_later_frames_do(make_plotter, method):
     pl.camera.azimuth = 0.0
     pl.render()
     np.testing.assert_array_equal(pl.screenshot(), first)
+
+
+def test_the_decision_is_kept_through_still_frames_and_follows_what_it_reads(make_plotter):
+    import vtk
+
+    pl, actor, _ = _scene(make_plotter, _sphere())
+    culling = pl.reflections[actor].culling
+
+    def culls_on_next_frame():
+        before = culling.culled_draws
+        pl.render()
+        return culling.culled_draws > before
+
+    assert culls_on_next_frame()  # a still frame: the kept decision still culls
+    actor.prop.opacity = 0.5
+    assert not culls_on_next_frame()
+    actor.prop.opacity = 1.0
+    assert culls_on_next_frame()
+    plane = vtk.vtkPlane()
+    plane.SetNormal(0, 0, -1)
+    actor.mapper.AddClippingPlane(plane)
+    assert not culls_on_next_frame()
+    actor.mapper.RemoveAllClippingPlanes()
+    assert culls_on_next_frame()
+    pl.camera_position = [(0.1, -0.1, 0.05), (1, 0, 0), (0, 0, 1)]  # inside the mirror
+    with pytest.warns(Warning):
+        assert not culls_on_next_frame()
