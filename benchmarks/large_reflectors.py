@@ -8,10 +8,12 @@ beside a cube (1024x768).  Each variant runs in its own process, so that compile
 and imports of one do not serve another; its deforming frames alternate with a plain
 actor's, deforming the same way in the same process.
 
-    python benchmarks/large_reflectors.py
+    python benchmarks/large_reflectors.py [deforming] [noise]
 """
 
 from __future__ import annotations
+
+import sys
 
 from pvenvmap.tools.measure import in_fresh_process
 
@@ -78,7 +80,7 @@ def run(scene: str, variant: str) -> dict:
 
 
 def main() -> None:
-    for scene in ("deforming", "noise"):
+    for scene in sys.argv[1:] or ("deforming", "noise"):
         results = {v: run(scene, v) for v in ("plain", "default", "spheremap")}
         plain = results["plain"]
         for variant, r in results.items():

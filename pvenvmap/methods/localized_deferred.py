@@ -80,11 +80,10 @@ void main()
   ivec2 pixel = ivec2(vec2(pvenvmapRectX, pvenvmapRectY)
                       + sourceCoord * vec2(pvenvmapRectWidth, pvenvmapRectHeight));
   vec4 origin = texelFetch(pvenvmapRayOrigins, pixel, 0);
-  if (origin.a < 0.5)
-  {{
-    gl_FragData[0] = vec4(0.0);  // no reflector here
-    return;
-  }}
+  // Discarded, not written (the pass clears the rectangle first): llvmpipe skips the
+  // rest of the program for a block of pixels that all discard, but runs all of it,
+  // masked, for a block whose pixels return (docs/performance.md, "Measured choices").
+  if (origin.a < 0.5) discard;  // no reflector here
   vec3 r = texelFetch(pvenvmapRayDirections, pixel, 0).xyz;
   gl_FragData[0] = vec4(pvenvmapLocalized({arguments}, origin.xyz, r), 1.0);
 }}
@@ -142,9 +141,9 @@ class DeferredSearch:
         alpha 0 where no ray is.  Pixels outside ``rect`` keep what they held.
 
         ``textures`` maps each of :data:`SAMPLERS` to a ``vtkTextureObject``, ``floats``
-        each of :data:`FLOATS` to its value.  On a software rasterizer a pixel without a
-        ray costs about what one with a ray costs, so ``rect`` should be no larger than
-        what the reflector covers (:func:`pvenvmap.geometry.camera_rays.screen_rect`).
+        each of :data:`FLOATS` to its value.  On a software rasterizer a block of pixels
+        without a ray is skipped, but one beside a covered pixel costs what that one
+        does, so ``rect`` should be no larger than what the reflector covers (:func:`pvenvmap.geometry.camera_rays.screen_rect`).
         """
         if rect[2] <= 0 or rect[3] <= 0:
             return
@@ -162,6 +161,7 @@ class DeferredSearch:
             tuple(int(v) for v in rect),
             self.rays.texture_object(0),
             "pvenvmapRayOrigins",
+            clear=True,
             textures={"pvenvmapRayDirections": self.rays.texture_object(1), **textures},
             pvenvmapRectX=x0,
             pvenvmapRectY=y0,

@@ -345,9 +345,11 @@ class QuadPass:
         *,
         textures: dict | None = None,
         arrays: dict | None = None,
+        clear: bool = False,
         **floats: float,
     ) -> None:
-        """Draw into ``rect`` (``(x0, y0, width, height)`` px) of ``destination``.
+        """Draw into ``rect`` (``(x0, y0, width, height)`` px) of ``destination``, cleared
+        first to transparent black with ``clear`` (for a program that discards).
 
         ``texture`` (a ``vtkTextureObject``) is bound to the uniform ``sampler``, and
         ``textures`` (sampler name to texture object) besides; ``arrays`` (name to a list
@@ -359,6 +361,10 @@ class QuadPass:
         state.PushFramebufferBindings()
         state.Push()  # enables, viewport, scissor: VTK's renderers expect theirs back
         try:
+            if clear:
+                # before the program is readied: the state's Pop unbinds it
+                destination.bind_for_drawing()
+                clear_rect(self._window, rect)
             if self._program is None:
                 self._program = cache.ReadyShaderProgram(
                     _QUAD_VERTEX_SHADER, self._fragment_shader, ""
