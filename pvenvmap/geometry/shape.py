@@ -46,6 +46,39 @@ def even_sample(count: int, at_most: int) -> np.ndarray:
     return np.linspace(0, count - 1, min(count, at_most)).astype(int)
 
 
+CENTRE_RAYS = 64
+"""Rays cast from a reflector's centre to tell whether its surface shuts the centre in."""
+
+CENTRE_ENCLOSED_FRACTION = 0.95
+"""The centre is shut in when at least this fraction of :data:`CENTRE_RAYS` meet the
+surface.  Measured (400 rays): the bundled airplane from inside its fuselage 1.0 (its
+mesh is open where the wings join, and the 14 axis and diagonal rays once used lost one
+through that seam); a box without one face 0.83, a bowl 0.76, an open cylinder 0.71, a
+torus 0.5."""
+
+
+def sphere_directions(count: int) -> np.ndarray:
+    """(count, 3) float: unit vectors spread evenly over the sphere (a Fibonacci spiral),
+    none along an axis, so that a mesh's axis-aligned seams do not decide a test.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from pvenvmap.geometry.shape import sphere_directions
+    >>> d = sphere_directions(64)
+    >>> d.shape, bool(np.allclose(np.linalg.norm(d, axis=1), 1.0))
+    ((64, 3), True)
+    >>> bool(np.abs(d.mean(axis=0)).max() < 0.02)  # balanced
+    True
+    """
+    k = np.arange(int(count)) + 0.5
+    polar = np.arccos(1.0 - 2.0 * k / count)
+    azimuth = np.pi * (1.0 + np.sqrt(5.0)) * k
+    return np.column_stack(
+        [np.cos(azimuth) * np.sin(polar), np.sin(azimuth) * np.sin(polar), np.cos(polar)]
+    )
+
+
 def bounds_distance(point: ArrayLike, bounds: ArrayLike | None) -> float:
     """Distance from ``point`` to an axis-aligned box (0 inside; inf if empty or ``None``:
     a prop without bounds, such as a skybox, is infinitely far)."""

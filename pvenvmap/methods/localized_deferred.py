@@ -143,7 +143,8 @@ class DeferredSearch:
         ``textures`` maps each of :data:`SAMPLERS` to a ``vtkTextureObject``, ``floats``
         each of :data:`FLOATS` to its value.  On a software rasterizer a block of pixels
         without a ray is skipped, but one beside a covered pixel costs what that one
-        does, so ``rect`` should be no larger than what the reflector covers (:func:`pvenvmap.geometry.camera_rays.screen_rect`).
+        does, so ``rect`` should be no larger than what the reflector covers
+        (:func:`pvenvmap.geometry.camera_rays.screen_rect`).
         """
         if rect[2] <= 0 or rect[3] <= 0:
             return

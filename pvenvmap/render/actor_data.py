@@ -211,8 +211,11 @@ def ray_caster(surface: pv.PolyData):
 
 
 def encloses(cast, point: ArrayLike) -> bool:
-    """Whether ``point`` is shut in by a surface: rays from it in 14 directions (the axes
-    and the cube's diagonals) all meet it.
+    """Whether ``point`` is shut in by a surface: nearly all rays from it
+    (:data:`~pvenvmap.geometry.shape.CENTRE_ENCLOSED_FRACTION` of
+    :data:`~pvenvmap.geometry.shape.CENTRE_RAYS`, spread over the sphere) meet it.  An
+    open seam (a model's wings joined to its fuselage) lets a ray or two out of a body
+    that is shut to every view.
 
     Parameters
     ----------
@@ -225,11 +228,11 @@ def encloses(cast, point: ArrayLike) -> bool:
     -------
     bool
     """
-    axes = np.eye(3)
-    diagonals = np.array([(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
-    directions = np.vstack([axes, -axes, diagonals / np.sqrt(3.0)])
+    from ..geometry import shape
+
+    directions = shape.sphere_directions(shape.CENTRE_RAYS)
     origins = np.repeat(np.asarray(point, dtype=float)[None], len(directions), axis=0)
-    return bool(cast(origins, directions).all())
+    return bool(cast(origins, directions).mean() >= shape.CENTRE_ENCLOSED_FRACTION)
 
 
 def world_points(actor: vtkActor, *, at_most: int | None = None, copy: bool = True) -> np.ndarray:

@@ -174,3 +174,19 @@ def test_a_winding_sample_follows_a_surface_turned_inside_out(n, seed, convex, w
     assert outward(points * np.array([-1.0, 1.0, 1.0])) == -1  # mirrored in a plane
     inwards = shape.WindingSample(points, triangles[:, ::-1], convex=convex)
     assert inwards.winding == -1
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    count=st.integers(8, 1000),
+    axis=st.tuples(*[st.floats(-1.0, 1.0) for _ in range(3)]).filter(
+        lambda a: np.linalg.norm(a) > 0.1
+    ),
+)
+def test_sphere_directions_are_unit_and_fill_every_hemisphere_evenly(count, axis):
+    directions = shape.sphere_directions(count)
+    assert directions.shape == (count, 3)
+    np.testing.assert_allclose(np.linalg.norm(directions, axis=1), 1.0, atol=1e-12)
+    axis = np.asarray(axis) / np.linalg.norm(axis)
+    # a hemisphere holds half of them, within what one direction's boundary can tip
+    assert abs((directions @ axis > 0).mean() - 0.5) <= 1.0 / np.sqrt(count)

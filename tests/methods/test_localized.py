@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import pyvista as pv
 
+from pvenvmap.diagnostics import quiet_accuracy_warnings
 from pvenvmap.tools import regimes
 
 
@@ -95,6 +96,44 @@ def test_a_body_closed_around_its_centre_gets_no_layer_of_itself(make_plotter, f
         layers[name] = "self_normals" in reflection.images()
         assert image.std() > 5
     assert layers == {"peanut": False, "bowl": True}
+
+
+def test_a_body_open_at_a_seam_is_still_closed_around_its_centre(make_plotter, frame):
+    """PyVista's bundled airplane is open where its wings join the fuselage, and its centre
+    lies inside the fuselage: one of the 14 axis and diagonal rays once cast from the
+    centre left through that seam, the self layer was captured from inside, and the
+    fuselage showed speckles of the floor where the sky belongs (the true mirror 14.8 dB,
+    13% of pixels wrong, the cube map's 15.0 dB).  Rays spread over the sphere all meet the
+    hull: no layer, and the default is closer to the true mirror than the cube map."""
+    from pyvista import examples
+
+    from pvenvmap.tools.measure import error_against_truth
+
+    plane = examples.load_airplane()
+    plane = plane.scale(4.0 / plane.length)
+    plane = plane.translate(-np.asarray(plane.center))
+    errors = {}
+    for method in ("cubemap", True):
+        pl = make_plotter(window_size=(300, 225), lighting="none")
+        pl.set_background("white")
+        pl.add_mesh(pv.Plane(center=(0, 0, -1), i_size=8, j_size=8), color="tan", lighting=False)
+        pl.add_mesh(pv.Sphere(radius=0.5, center=(2, 0.5, 0)), color="red", lighting=False)
+        pl.add_mesh(pv.Cube(center=(-1.5, -1.8, 0)), color="blue", lighting=False)
+        pl.camera_position = [(3.0, -4.0, 2.5), (0, 0, 0), (0, 0, 1)]
+        pl.camera.azimuth = 25
+        if method is True:
+            actor = pl.add_mesh(plane, dynamic_reflection=True)  # solves what it warns of
+            image = frame(pl)
+            reflection = pl.reflections[actor]
+            assert reflection.method.name == "localized" and reflection.checks.centre_enclosed
+            assert "self_normals" not in reflection.images()
+        else:
+            with quiet_accuracy_warnings():  # concave, near objects: the baseline's failings
+                pl.add_mesh(plane, dynamic_reflection={"method": method})
+                image = frame(pl)
+        errors[method], _ = error_against_truth(image / 255.0, pl, mode="surface")
+    assert errors[True]["psnr"] >= errors["cubemap"]["psnr"] + 0.3, errors
+    assert errors[True]["wrong_fraction"] <= errors["cubemap"]["wrong_fraction"], errors
 
 
 @pytest.mark.parametrize(
