@@ -39,6 +39,7 @@ from ..render.actor_data import (
     composite_matrix,
     far_side_actor,
     matrix_to_numpy,
+    redraw_key,
     surface_distance,
     touch_cameras,
 )
@@ -50,7 +51,7 @@ from ..render.screen_cache import ScreenCache
 from .base import CaptureJob
 from .cubemap import CubeMapMethod, cube_lookup_glsl
 from .localized_deferred import FLOATS, GBUFFER_IMPL, SAMPLERS, DeferredSearch
-from .localized_glsl import LOCALIZED_IMPL, SEARCH_GLSL
+from .localized_glsl import BACK_NONE, BACK_OBJECTS, BACK_SKY, LOCALIZED_IMPL, SEARCH_GLSL
 from .registry import register
 
 if TYPE_CHECKING:
@@ -121,8 +122,8 @@ class LocalizedMethod(CubeMapMethod):
         self.back_distance = DistancePass(self.window)
         self.shell_capture = CubeCapture(self.window)
         self.shell_distance = DistancePass(self.window)
-        self.back_layer = False
-        self._layers = (False, False)  # the layers the installed shader searches
+        self.back_layer = BACK_NONE
+        self._layers = (False, BACK_NONE)  # the layers the installed shader searches
         self._back_far = 1.0
         self._shell_far = 1.0
         # id(actor) -> (actor, its far-side stand-in or None, the change key it was made at)
@@ -147,7 +148,7 @@ class LocalizedMethod(CubeMapMethod):
         variant: ShaderVariant,
         *,
         self_layer: bool = True,
-        back_layer: bool = True,
+        back_layer: int = BACK_OBJECTS,
         program: str = "search",
     ) -> list[tuple[str, str, str]]:
         """The reflector's program, one of :data:`PROGRAMS`.
@@ -367,9 +368,10 @@ class LocalizedMethod(CubeMapMethod):
                 if shell is not None:
                     shell.ReleaseGraphicsResources(self.window)
                 del self._far_sides[key]
-        self.back_layer = bool(far) and len(far) < len(job.props)
-        if not self.back_layer:
+        if len(far) == len(job.props):
+            self.back_layer = BACK_NONE
             return
+        self.back_layer = BACK_OBJECTS if far else BACK_SKY
         # The main faces' field of view, so that one direction-to-texel mapping serves all.
         scale = self.capture_scale(job.face_size)
         size = max(job.face_size // BACK_DIVISOR, 16)
@@ -382,24 +384,34 @@ class LocalizedMethod(CubeMapMethod):
             # stand-ins only: no other reflector's lookup to turn to the face cameras
             ("shell", shells, self.shell_capture, self.shell_distance, None, True),
         )
-        fars = []
+        fars, drawn = [], set()
         for name, props, capture, distance, before_face, depths_only in layers:
-            if not props:
+            if not props and depths_only:
                 distance.target.ensure_size(1, 1)
                 distance.target.clear((1.0, 1.0, 1.0))
                 self._layer_keys.pop(name, None)
                 fars.append(1.0)
                 continue
             # What the layer's depths depend on: the scene's geometry (the job's key)
-            # and which props it draws, at its size.
+            # and which props it draws, at its size.  Colours no light changes (the
+            # background alone, unlit props) are kept as the depths are, keyed by what
+            # they show.
             key = None
+            kept_whole = depths_only or _unlit(props)
             if job.geometry_key is not None:
                 key = (job.geometry_key, tuple(p.__this__ for p in props), size, scale)
+                if not depths_only:
+                    key = (*key, tuple(job.background), tuple(redraw_key(p) for p in props))
             kept = self._layer_keys.get(name)
-            if depths_only and key is not None and kept is not None and kept[0] == key:
-                fars.append(kept[1])  # the same depths: nothing to draw
+            if kept_whole and key is not None and kept is not None and kept[0] == key:
+                fars.append(kept[1])  # the same picture: nothing to draw
                 continue
-            clip = clipping_range(job.centroid, [p.GetBounds() for p in props], scale=scale)
+            drawn.add(name)
+            clip = (
+                clipping_range(job.centroid, [p.GetBounds() for p in props], scale=scale)
+                if props
+                else job.clip
+            )
             capture.capture(
                 props=props,
                 lights=job.lights,
@@ -417,7 +429,7 @@ class LocalizedMethod(CubeMapMethod):
                 self._layer_keys[name] = (key, float(clip[1]))
             fars.append(float(clip[1]))
         self._back_far, self._shell_far = fars
-        if far:
+        if "back" in drawn:
             atlas = self.back_capture.atlas
             self.back_map.ensure_size(*atlas.size)
             atlas.exchange(self.back_map)  # the colours shown, without a copy
@@ -559,3 +571,8 @@ class LocalizedMethod(CubeMapMethod):
         self._back_proxies.clear()
         self._distances = {}
         super().release()
+
+
+def _unlit(props) -> bool:
+    """Whether no light changes what ``props`` show (none, or unlit actors only)."""
+    return all(p.IsA("vtkActor") and not p.GetProperty().GetLighting() for p in props)

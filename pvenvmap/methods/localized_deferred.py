@@ -57,7 +57,7 @@ FLOATS = (
 """The search's float uniforms (the surface's program has them as custom uniforms)."""
 
 
-def search_fragment_shader(*, self_layer: bool, back_layer: bool) -> str:
+def search_fragment_shader(*, self_layer: bool, back_layer: int) -> str:
     """The quad's fragment program: each covered pixel's ray searched once."""
     declarations = "".join(f"uniform sampler2D {name};\n" for name in SAMPLERS)
     declarations += "".join(f"uniform float {name};\n" for name in FLOATS)
@@ -134,7 +134,7 @@ class DeferredSearch:
         *,
         rect: tuple[int, int, int, int],
         self_layer: bool,
-        back_layer: bool,
+        back_layer: int,
     ) -> None:
         """Search the pixels of ``rect`` (``(x0, y0, width, height)``) that :attr:`rays`
         holds into ``destination`` (the same size): each one's colour with alpha 1, or
@@ -148,7 +148,7 @@ class DeferredSearch:
         """
         if rect[2] <= 0 or rect[3] <= 0:
             return
-        layers = (bool(self_layer), bool(back_layer))
+        layers = (bool(self_layer), int(back_layer))
         quad = self._passes.get(layers)
         if quad is None:
             quad = QuadPass(

@@ -12,6 +12,11 @@ from __future__ import annotations
 LINEAR_STEPS = 12
 """Linear search steps along each reflected ray."""
 
+BACK_NONE, BACK_OBJECTS, BACK_SKY = 0, 1, 2
+"""What the background layer (the scene without the objects near the reflector) holds:
+nothing captured (no object is near), the far objects, or the background alone (every
+object is near); ``PVENVMAP_BACK_LAYER`` in the search."""
+
 BACK_STEPS = 8
 """Linear search steps through the background layer, from where the ray went hidden."""
 
@@ -99,6 +104,22 @@ bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D bac
   // and meets its hidden side; once it is beyond both, what it meets is in the
   // background layer (the scene without the near objects).
   vec2 uv;
+#if PVENVMAP_BACK_LAYER == {BACK_SKY}
+  // The layer holds the background alone (every object is near): nothing to search
+  // for in it, only whether the ray is inside a near object.
+  for (int i = 0; i < 3; ++i)
+  {{
+    float s = 0.995 * float(i) / {float(BACK_STEPS)};
+    vec3 x = origin + 0.5 * pvenvmapSearch * s / (1.0 - s) * r;
+    float shell = pvenvmapGap(shellDistances, pvenvmapShellFar, x, uv);
+    if (shell > -1e29 && shell < 0.0 && pvenvmapGap(distances, pvenvmapFar, x, uv) >= 0.0)
+    {{
+      return false;  // inside a near object: its hidden side
+    }}
+  }}
+  colour = texture(backColours, pvenvmapCubeMap(r)).rgb;
+  return true;
+#else
   float previousT = 0.0;
   float previousGap = pvenvmapGap(backDistances, pvenvmapBackFar, origin, uv);
   if (previousGap >= 0.0) return false;
@@ -130,7 +151,11 @@ bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D bac
     previousT = t;
     previousGap = gap;
   }}
-  return false;
+  // Beyond the near object and past all the background layer holds: what the ray meets
+  // is the background itself, in its own direction.
+  colour = texture(backColours, pvenvmapCubeMap(r)).rgb;
+  return true;
+#endif
 }}
 bool pvenvmapBisect(sampler2D distances, float far, vec3 origin, vec3 r, bool followJump,
                     inout float lo, float hi, inout float gapLo, out float t, out float gap)
@@ -295,7 +320,7 @@ vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfCol
   colour = pvenvmapTrace(colours, distances, selfColours, selfDistances, origin, r,
                          selfHit, hidden, hit, n);
 #endif
-#if PVENVMAP_BACK_LAYER == 1
+#if PVENVMAP_BACK_LAYER != {BACK_NONE}
   // Behind a near object: the background layer, searched once, outside the loop.
   vec3 behind;
   if (hidden

@@ -136,6 +136,31 @@ def test_a_body_open_at_a_seam_is_still_closed_around_its_centre(make_plotter, f
     assert errors[True]["wrong_fraction"] <= errors["cubemap"]["wrong_fraction"], errors
 
 
+def test_with_every_object_near_a_ray_hidden_behind_one_meets_the_background(make_plotter, frame):
+    """A cone mirror over a near floor, near objects round it and none far: a ray that
+    passes below the floor's edge is hidden from the centre by the floor.  It showed the
+    floor (the occluder) where the true mirror shows the sky (19.0 dB, 4.2% wrong); the
+    layer behind the near objects now holds the background alone, and the ray meets it
+    unless it is inside a near object (24.0 dB, 1.9%)."""
+    from pvenvmap.methods.localized_glsl import BACK_SKY
+    from pvenvmap.tools.measure import error_against_truth
+
+    cone = pv.Cone(resolution=60).triangulate().scale(1.5)
+    pl = make_plotter(window_size=(300, 225), lighting="none")
+    pl.set_background("white")
+    pl.add_mesh(pv.Plane(center=(0, 0, -1.6), i_size=10, j_size=10), color="tan", lighting=False)
+    pl.add_mesh(pv.Sphere(radius=0.5, center=(2.2, 0.5, 0)), color="red", lighting=False)
+    pl.add_mesh(pv.Cube(center=(-1.8, -2.0, 0)), color="blue", lighting=False)
+    pl.add_mesh(pv.Cone(center=(0, 2.5, 0.5), direction=(0, 0, 1)), color="green", lighting=False)
+    actor = pl.add_mesh(cone, dynamic_reflection=True)
+    pl.camera_position = [(3.5, -4.5, 2.8), (0, 0, 0), (0, 0, 1)]
+    image = frame(pl)
+    error, _ = error_against_truth(image / 255.0, pl, mode="surface")
+    method = pl.reflections[actor].method
+    assert method.name == "localized" and method.back_layer == BACK_SKY
+    assert error["psnr"] >= 22.0 and error["wrong_fraction"] <= 0.03, error
+
+
 @pytest.mark.parametrize(
     ("scene", "psnr", "wrong"),
     [
