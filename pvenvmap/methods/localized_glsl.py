@@ -193,7 +193,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
   float previousSelf = pvenvmapGap(selfDistances, pvenvmapSelfFar, origin, uv);
   // "In front" must be clearly so: on the reflector's own surface the
   // nearest-sampled layer is as likely a texel in front as behind.
-  bool selfArmed = previousSelf < -{ARM_MARGIN} * length(origin);
+  bool selfArmed = previousSelf > -1e29 && previousSelf < -{ARM_MARGIN} * length(origin);
 #else
   float previousSelf = -1e30;
 #endif
@@ -222,7 +222,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
           rimHi = t;
           rimGap = previousSelf;
         }}
-        selfArmed = selfArmed || gap < -{ARM_MARGIN} * length(origin + t * r);
+        selfArmed = selfArmed || (gap > -1e29 && gap < -{ARM_MARGIN} * length(origin + t * r));
         previousSelf = gap;
       }}
 #endif

@@ -161,6 +161,35 @@ def test_with_every_object_near_a_ray_hidden_behind_one_meets_the_background(mak
     assert error["psnr"] >= 22.0 and error["wrong_fraction"] <= 0.03, error
 
 
+def test_a_ray_is_in_front_of_its_own_layer_only_where_the_layer_holds_a_surface(
+    make_plotter, frame
+):
+    """A ray that started, or stepped, where the reflector's own layer holds nothing (past
+    its silhouette as the centre sees it) counted as in front of the layer, and the next
+    step that landed on the layer was a false self-reflection: PyVista's random hills over
+    a near floor 16.9 dB, 3.9% wrong against the true mirror, now 19.9 dB, 2.5% (the bowl of
+    the chart 18.67 -> 18.81 dB at 256 px)."""
+    from pyvista import examples
+
+    from pvenvmap.tools.measure import error_against_truth
+
+    hills = examples.load_random_hills()
+    hills = hills.scale(3.0 / hills.length)
+    hills = hills.translate(-np.asarray(hills.center))
+    pl = make_plotter(window_size=(300, 225), lighting="none")
+    pl.set_background("white")
+    pl.add_mesh(pv.Plane(center=(0, 0, -1.6), i_size=10, j_size=10), color="tan", lighting=False)
+    pl.add_mesh(pv.Sphere(radius=0.5, center=(2.2, 0.5, 0)), color="red", lighting=False)
+    pl.add_mesh(pv.Cube(center=(-1.8, -2.0, 0)), color="blue", lighting=False)
+    pl.add_mesh(pv.Cone(center=(0, 2.5, 0.5), direction=(0, 0, 1)), color="green", lighting=False)
+    actor = pl.add_mesh(hills, dynamic_reflection=True)
+    pl.camera_position = [(3.5, -4.5, 2.8), (0, 0, 0), (0, 0, 1)]
+    image = frame(pl)
+    assert pl.reflections[actor].method.self_layer
+    error, _ = error_against_truth(image / 255.0, pl, mode="surface")
+    assert error["psnr"] >= 19.0 and error["wrong_fraction"] <= 0.03, error
+
+
 @pytest.mark.parametrize(
     ("scene", "psnr", "wrong"),
     [
