@@ -154,6 +154,7 @@ class DynamicReflection:
                 concave=self.checks.concave,
                 glossy=material.glossy,
                 roughness=material.roughness,
+                enclosed=self.checks.centre_enclosed,
             )
         return self.choice.name
 

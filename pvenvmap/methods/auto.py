@@ -92,6 +92,7 @@ def choose(
     concave: bool,
     glossy: bool = False,
     roughness: float = 0.0,
+    enclosed: bool = False,
 ) -> Choice:
     """The method for ``actor``.
 
@@ -106,6 +107,9 @@ def choose(
         reflector radii (``inf`` when there is none).
     concave : bool
         Whether the reflector sees itself.
+    enclosed : bool, default: False
+        Whether its surface shuts its centre in (then no layer of itself can be captured
+        there, and its self-reflections are not drawn: the reason says so).
     glossy : bool, default: False
         Whether its PBR material is rough (:mod:`pvenvmap.render.material`): ``planar``
         blurs only what its mirrored view holds, so a rough flat reflector is
@@ -127,10 +131,13 @@ def choose(
             )
         return Choice("planar", "the reflector is flat: a planar mirror is exact")
     if concave:
-        return Choice(
-            "localized",
-            "the reflector is concave: the distance-corrected map follows each ray",
-        )
+        reason = "the reflector is concave: the distance-corrected map follows each ray"
+        if enclosed:
+            reason += (
+                " (its surface shuts its centre in, where its own layer would hold the inside "
+                "of its walls: its self-reflections are not drawn)"
+            )
+        return Choice("localized", reason)
     if nearest_ratio < FAR_RATIO and glossy and roughness >= ROUGH_ENOUGH:
         return Choice(
             "cubemap",

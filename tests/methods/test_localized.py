@@ -127,6 +127,7 @@ def test_a_body_open_at_a_seam_is_still_closed_around_its_centre(make_plotter, f
             reflection = pl.reflections[actor]
             assert reflection.method.name == "localized" and reflection.checks.centre_enclosed
             assert "self_normals" not in reflection.images()
+            assert "self-reflections are not drawn" in reflection.reason
         else:
             with quiet_accuracy_warnings():  # concave, near objects: the baseline's failings
                 pl.add_mesh(plane, dynamic_reflection={"method": method})
