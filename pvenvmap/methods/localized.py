@@ -574,5 +574,11 @@ class LocalizedMethod(CubeMapMethod):
 
 
 def _unlit(props) -> bool:
-    """Whether no light changes what ``props`` show (none, or unlit actors only)."""
-    return all(p.IsA("vtkActor") and not p.GetProperty().GetLighting() for p in props)
+    """Whether no light changes what ``props`` show: none, or unlit actors only, none of
+    them another reflector (whose picture changes with its own map)."""
+    return all(
+        p.IsA("vtkActor")
+        and not p.GetProperty().GetLighting()
+        and p.GetProperty().GetTexture(surface_shader.TEXTURE_NAME) is None
+        for p in props
+    )

@@ -318,3 +318,27 @@ def test_a_recapture_for_the_lights_alone_keeps_the_distance_maps(monkeypatch):
         expected = fresh.screenshot().astype(int)
         fresh.close()
         np.testing.assert_array_equal(image, expected)
+
+
+def test_with_every_object_near_the_background_layer_is_drawn_once():
+    """With no object far, the layer behind the near objects holds the background alone: a
+    turn of the camera (its lights) recaptures the colours but draws none of that layer's
+    faces again, and the picture is a fresh plotter's."""
+    from pvenvmap.methods.localized_glsl import BACK_SKY
+
+    pl, reflection, _ = _scene()
+    pl.screenshot()
+    method = reflection.method
+    assert method.back_layer == BACK_SKY
+    drawn, captures = method.back_capture.faces_rendered, reflection.captures
+    pl.camera.azimuth = 25.0
+    pl.render()
+    turned = pl.screenshot().astype(int)
+    assert reflection.captures == captures + 1, "the camera's lights moved: a recapture"
+    assert method.back_capture.faces_rendered == drawn, "the background alone: kept"
+    pl.close()
+    fresh, _, _ = _scene()
+    fresh.camera.azimuth = 25.0
+    expected = fresh.screenshot().astype(int)
+    fresh.close()
+    np.testing.assert_array_equal(turned, expected)
