@@ -118,6 +118,39 @@ class SceneChecks:
         wound consistently (:mod:`pvenvmap.render.face_culling` culls by it)."""
         self.centre_enclosed = False  # and the centre of its bounds shut in by it
         self._shape = ShapeCheck()
+        self._shape_checks = 0  # full shape checks run: what the caster below was built for
+        self._caster: tuple | None = None  # (the shape check it was built at, the caster)
+        self._shut_in: dict[int, tuple] = {}  # id(prop) -> (what it was judged for, verdict)
+
+    def shuts_in(self, prop: vtkProp3D) -> bool:
+        """Whether the reflector's surface shuts ``prop`` in, out of reach of every mirror
+        ray from its outside: the reflector's own centre enclosed (its last shape check),
+        the prop's bounds inside the reflector's, its centre enclosed too
+        (:func:`~pvenvmap.render.actor_data.encloses`), and the camera outside the
+        reflector's bounds (from inside, the prop shows in the mirror).  The ray caster is
+        built once per full shape check, and only for a prop inside the bounds."""
+        if not self.centre_enclosed:
+            return False
+        bounds = prop.GetBounds()
+        outer = self.actor.GetBounds()
+        # plain comparisons: every prop of every frame passes here, nearly all fail at once
+        if bounds is None or not all(
+            outer[2 * i] <= bounds[2 * i] <= bounds[2 * i + 1] <= outer[2 * i + 1] for i in range(3)
+        ):
+            return False
+        camera = self.renderer.GetActiveCamera().GetPosition()
+        if all(outer[2 * i] <= camera[i] <= outer[2 * i + 1] for i in range(3)):
+            return False
+        key = (self._shape_checks, actor_data.change_key(prop), tuple(bounds))
+        judged = self._shut_in.get(id(prop))
+        if judged is None or judged[0] != key:
+            if self._caster is None or self._caster[0] != self._shape_checks:
+                surface = actor_data.world_surface(self.actor)
+                self._caster = (self._shape_checks, actor_data.ray_caster(surface))
+            lo, hi = np.asarray(bounds[0::2], dtype=float), np.asarray(bounds[1::2], dtype=float)
+            judged = (key, actor_data.encloses(self._caster[1], 0.5 * (lo + hi)))
+            self._shut_in[id(prop)] = judged
+        return judged[1]
 
     def check_scene(self, props: Sequence[vtkProp3D], centroid: np.ndarray, radius: float) -> None:
         """Warn where the scene around the reflector defeats an environment map (unless the
@@ -162,6 +195,7 @@ class SceneChecks:
 
     def check_shape(self, *, warn: bool = True) -> None:
         """Measure how much the reflector sees itself; warn if it is concave (and ``warn``)."""
+        self._shape_checks += 1
         surface = actor_data.world_surface(self.actor, triangulate=False)
         # Cast about the reflector's own centre: far from the origin, world
         # coordinates leave too few digits for the rays' start offset.

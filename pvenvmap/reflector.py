@@ -109,7 +109,7 @@ class DynamicReflection:
         # it is added (its warning then points at the add_mesh line) and
         # again whenever its shape changes; "auto" needs its answer first.
         self.checks.check_shape_if_changed(data, warn=False)
-        props = scene_props(renderer, exclude=(actor,))
+        props = self._scene_props()
         self._props_state = _props_state(props)  # the frame's, shared by every key that needs it
         method_class = methods.get(self._choose(data, props))
         method_class.check(actor, data, options)
@@ -137,6 +137,13 @@ class DynamicReflection:
         self._interactive = False
         self._others: list[DynamicReflection] = []
         self.checks.warn_shape()
+
+    def _scene_props(self) -> list:
+        """What the reflector can reflect: the renderer's props but itself and what its
+        surface shuts in (a cube inside a mirror globe is out of reach of every mirror ray
+        from its outside, and drawn in the captures it hid what lies beyond it)."""
+        props = scene_props(self.renderer, exclude=(self.actor,))
+        return [p for p in props if not self.checks.shuts_in(p)]
 
     # -- which method ----------------------------------------------------------------
     def _choose(self, data: vtkDataSet, props: Sequence[vtkProp3D]) -> str:
@@ -353,7 +360,7 @@ class DynamicReflection:
             self.face_view(eye_to_world)
             return
         self._check_points(data)
-        props = scene_props(self.renderer, exclude=(self.actor,))
+        props = self._scene_props()
         self._props_state = _props_state(props, prop_keys)
         self._switch_method_if_chosen(data, props)
         self.method.update_shading(data)

@@ -214,6 +214,51 @@ def test_a_mirror_with_nothing_around_it_reflects_the_studio_and_says_so():
     pl.close()
 
 
+@pytest.mark.parametrize("inside", ["cube", "nothing"])
+def test_what_a_closed_mirror_shuts_in_is_nothing_to_reflect(inside):
+    """A red cube inside a mirror sphere is out of reach of every mirror ray from outside:
+    drawn in the captures from the centre it showed in the reflection, and as "something
+    else to reflect" it kept the studio away (PyVista's globe with a cube at its centre
+    drew one white frame on a white background).  The picture is the empty sphere's."""
+    pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
+    if inside == "cube":
+        pl.add_mesh(
+            pv.Cube(center=(0.3, 0, 0), x_length=0.4, y_length=0.4, z_length=0.4), color="red"
+        )
+    actor = pl.add_mesh(_sphere(), dynamic_reflection=True)
+    _view(pl)
+    image = pl.screenshot().astype(int)
+    reflection = pl.reflections[actor]
+    assert "studio" in reflection.reason, reflection.reason
+    pl.close()
+    empty = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
+    empty.add_mesh(_sphere(), dynamic_reflection=True)
+    _view(empty)
+    expected = empty.screenshot().astype(int)
+    empty.close()
+    np.testing.assert_array_equal(image, expected)
+
+
+def test_a_prop_within_a_mirrors_bounds_but_outside_its_surface_is_reflected():
+    """A closed peanut (its centre shut in, at its neck) with a ball beside the neck: the
+    ball lies within the peanut's bounds but outside its surface, and stays something to
+    reflect; a ball inside one blob does not."""
+    grid = pv.ImageData(dimensions=(40, 30, 30), spacing=(0.1, 0.1, 0.1), origin=(-2, -1.5, -1.5))
+    x, y, z = grid.points.T
+    grid["f"] = sum(np.exp(-((x - c) ** 2 + y**2 + z**2) / 0.35) for c in (-0.8, 0.8))
+    peanut = grid.contour([0.3], scalars="f")
+    pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
+    beside = pl.add_mesh(pv.Sphere(radius=0.05, center=(0.0, 0.0, 0.75)), color="red")
+    within = pl.add_mesh(pv.Sphere(radius=0.05, center=(0.8, 0.0, 0.0)), color="blue")
+    actor = pl.add_mesh(peanut, dynamic_reflection=True)
+    pl.camera_position = [(0, -6, 2), (0, 0, 0), (0, 0, 1)]
+    pl.screenshot()
+    checks = pl.reflections[actor].checks
+    assert checks.centre_enclosed
+    assert not checks.shuts_in(beside) and checks.shuts_in(within)
+    pl.close()
+
+
 @pytest.mark.parametrize(
     ("setup", "studio"),
     [
