@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from . import interaction, methods
+from . import bounces, interaction, methods
 from .budget import FaceBudget
 from .diagnostics import SceneChecks
 from .geometry import sizing
@@ -116,6 +116,8 @@ class DynamicReflection:
         self.method: Method = self._install(method_class, data)
         self.culling = FaceCulling(actor, renderer)  # its back faces, where none shows
         self.captures = 0
+        self.bounce = 0  # how many bounces behind its own scene the map is (pvenvmap.bounces)
+        self._seen_maps: dict[int, int] = {}  # the others' maps its capture drew
         self.proxies = ProxyCache()
         self.backdrop = Backdrop(load_environment(options.environment))
         self._backdrop_key: tuple = ()
@@ -375,7 +377,12 @@ class DynamicReflection:
             # map of an older scene until the next frame).
             self._pending_views, self._key, self._sliced_by_budget = [], None, False
             self._requested = self._requested or self.options.update in ("once", "manual")
-        if not self._pending_views and self._wants_capture(key):
+        wanted = not self._pending_views and self._wants_capture(key)
+        # another reflection's newer map than this one's capture drew (pvenvmap.bounces)
+        due = None
+        if not self._pending_views and not wanted and self.options.update == "auto":
+            due = bounces.bounce_due(self._seen_maps, self._others)
+        if wanted or due is not None:
             if key != self._checked_key:  # "always" recaptures; the checks need not repeat
                 self._checked_key = key
                 self.checks.check_scene(props, self.centroid(), self._radius())
@@ -384,6 +391,8 @@ class DynamicReflection:
             self._pending_frame = eye_to_world if self.view_dependent else np.eye(3)
             self._requested = False
             self._key = key
+            self.bounce = 0 if wanted else due
+            self._seen_maps = bounces.seen_maps(self._others)
         if self._pending_views:
             self._capture_some(props, lights, face_size, budget)
         self.face_view(eye_to_world)

@@ -155,9 +155,11 @@ def test_another_reflectors_capture_sees_this_one_looked_up_not_read_back():
     not theirs, so its plain cube-map lookup is in place before they draw."""
     pl, reflection, ball = _scene(second=True)
     pl.screenshot()
+    pl.render()  # the one captured first captures again, now that the other has a map
+    draws = reflection.method.screen.draws
     pl.render()
     pl.render()  # both still, both cached
-    assert reflection.method.screen.draws == 1
+    assert reflection.method.screen.draws == draws
     ball.position = (0.0, 3.0, 0.0)  # both recapture; each draws the other in its faces
     pl.render()
     pl.render()
@@ -177,7 +179,10 @@ def test_two_still_reflectors_read_back_and_never_recapture_each_other():
     pl, reflection, _ = _scene(second=True)
     other = next(r for r in pl.reflections if r is not reflection)
     pl.screenshot()
+    first = (reflection.captures, other.captures)
+    pl.render()  # the one captured first draws the other's map, which it had not (bounces.py)
     captures = (reflection.captures, other.captures)
+    assert sorted(np.subtract(captures, first)) == [0, 1]
     for _ in range(5):
         pl.render()
     assert (reflection.captures, other.captures) == captures
