@@ -3,9 +3,9 @@
 PyVista's bundled meshes and parametric surfaces, each scaled to a length of 3 and centred,
 as ``dynamic_reflection=True`` mirrors (and as ``cubemap`` ones) over a floor 1.6 below the
 centre with a red ball, a blue cube and a green cone round them, all within 4 reflector radii:
-nothing far.  Unlit, white background, 300x225.  Prints the rows of docs/accuracy.md's table
-"Everyday meshes over a near floor": PSNR (dB) and wrong pixels against the ray-traced true
-mirror (``mode="surface"``).
+nothing far (:func:`pvenvmap.tools.scenes.add_near_floor_scene`).  Unlit, 300x225.  Prints
+the rows of docs/accuracy.md's table "Everyday meshes over a near floor": PSNR (dB) and wrong
+pixels against the ray-traced true mirror (``mode="surface"``).
 
     python benchmarks/everyday_meshes.py [name ...]
 """
@@ -24,6 +24,7 @@ from pyvista import examples
 import pvenvmap  # noqa: F401
 from pvenvmap.diagnostics import quiet_accuracy_warnings
 from pvenvmap.tools.measure import error_against_truth
+from pvenvmap.tools.scenes import add_near_floor_scene
 
 MESHES = {
     "airplane": examples.load_airplane,
@@ -54,15 +55,8 @@ def error(mesh: pv.PolyData, options) -> dict:
     """PSNR and wrong pixels of ``mesh`` as a mirror with ``options`` in the scene."""
     pl = pv.Plotter(off_screen=True, window_size=(300, 225), lighting="none")
     try:
-        pl.set_background("white")
-        floor = pv.Plane(center=(0, 0, -1.6), i_size=10, j_size=10)
-        pl.add_mesh(floor, color="tan", lighting=False)
-        pl.add_mesh(pv.Sphere(radius=0.5, center=(2.2, 0.5, 0)), color="red", lighting=False)
-        pl.add_mesh(pv.Cube(center=(-1.8, -2.0, 0)), color="blue", lighting=False)
-        cone = pv.Cone(center=(0, 2.5, 0.5), direction=(0, 0, 1))
-        pl.add_mesh(cone, color="green", lighting=False)
+        add_near_floor_scene(pl)
         pl.add_mesh(mesh, dynamic_reflection=options)
-        pl.camera_position = [(3.5, -4.5, 2.8), (0, 0, 0), (0, 0, 1)]
         pl.render()
         image = pl.screenshot(return_img=True)[..., :3] / 255.0
         measured, _ = error_against_truth(image, pl, mode="surface")

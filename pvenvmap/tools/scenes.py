@@ -101,6 +101,25 @@ def add_demo_scene(
     )
 
 
+NEAR_FLOOR_CAMERA = [(3.5, -4.5, 2.8), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
+"""The camera of :func:`add_near_floor_scene` (``(eye, focus, up)``)."""
+
+
+def add_near_floor_scene(plotter: pv.Plotter) -> None:
+    """What surrounds a mirror at the origin in everyday scenes, every object near it: a
+    floor 1.6 below, a red ball, a blue cube and a green cone within 4 radii of a mirror
+    3 long, all unlit, on a white background, seen from :data:`NEAR_FLOOR_CAMERA`
+    (``benchmarks/everyday_meshes.py``, docs/accuracy.md)."""
+    plotter.set_background("white")
+    floor = pv.Plane(center=(0, 0, -1.6), i_size=10, j_size=10)
+    plotter.add_mesh(floor, color="tan", lighting=False)
+    plotter.add_mesh(pv.Sphere(radius=0.5, center=(2.2, 0.5, 0)), color="red", lighting=False)
+    plotter.add_mesh(pv.Cube(center=(-1.8, -2.0, 0)), color="blue", lighting=False)
+    cone = pv.Cone(center=(0, 2.5, 0.5), direction=(0, 0, 1))
+    plotter.add_mesh(cone, color="green", lighting=False)
+    plotter.camera_position = NEAR_FLOOR_CAMERA
+
+
 def direction_sky(
     radius: float = 40.0, center=(0.0, 0.0, 0.0), resolution: int = 180
 ) -> pv.PolyData:

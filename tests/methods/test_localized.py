@@ -7,7 +7,7 @@ import pytest
 import pyvista as pv
 
 from pvenvmap.diagnostics import quiet_accuracy_warnings
-from pvenvmap.tools import regimes
+from pvenvmap.tools import regimes, scenes
 
 
 @pytest.mark.parametrize(
@@ -148,13 +148,8 @@ def test_with_every_object_near_a_ray_hidden_behind_one_meets_the_background(mak
 
     cone = pv.Cone(resolution=60).triangulate().scale(1.5)
     pl = make_plotter(window_size=(300, 225), lighting="none")
-    pl.set_background("white")
-    pl.add_mesh(pv.Plane(center=(0, 0, -1.6), i_size=10, j_size=10), color="tan", lighting=False)
-    pl.add_mesh(pv.Sphere(radius=0.5, center=(2.2, 0.5, 0)), color="red", lighting=False)
-    pl.add_mesh(pv.Cube(center=(-1.8, -2.0, 0)), color="blue", lighting=False)
-    pl.add_mesh(pv.Cone(center=(0, 2.5, 0.5), direction=(0, 0, 1)), color="green", lighting=False)
+    scenes.add_near_floor_scene(pl)
     actor = pl.add_mesh(cone, dynamic_reflection=True)
-    pl.camera_position = [(3.5, -4.5, 2.8), (0, 0, 0), (0, 0, 1)]
     image = frame(pl)
     error, _ = error_against_truth(image / 255.0, pl, mode="surface")
     method = pl.reflections[actor].method
@@ -178,13 +173,8 @@ def test_a_ray_is_in_front_of_its_own_layer_only_where_the_layer_holds_a_surface
     hills = hills.scale(3.0 / hills.length)
     hills = hills.translate(-np.asarray(hills.center))
     pl = make_plotter(window_size=(300, 225), lighting="none")
-    pl.set_background("white")
-    pl.add_mesh(pv.Plane(center=(0, 0, -1.6), i_size=10, j_size=10), color="tan", lighting=False)
-    pl.add_mesh(pv.Sphere(radius=0.5, center=(2.2, 0.5, 0)), color="red", lighting=False)
-    pl.add_mesh(pv.Cube(center=(-1.8, -2.0, 0)), color="blue", lighting=False)
-    pl.add_mesh(pv.Cone(center=(0, 2.5, 0.5), direction=(0, 0, 1)), color="green", lighting=False)
+    scenes.add_near_floor_scene(pl)
     actor = pl.add_mesh(hills, dynamic_reflection=True)
-    pl.camera_position = [(3.5, -4.5, 2.8), (0, 0, 0), (0, 0, 1)]
     image = frame(pl)
     assert pl.reflections[actor].method.self_layer
     error, _ = error_against_truth(image / 255.0, pl, mode="surface")
