@@ -122,33 +122,49 @@ class SceneChecks:
         self._caster: tuple | None = None  # (the shape check it was built at, the caster)
         self._shut_in: dict[int, tuple] = {}  # id(prop) -> (what it was judged for, verdict)
 
+    def outside(self, props: Sequence[vtkProp3D]) -> list:
+        """``props`` but those the reflector's surface shuts in (:meth:`shuts_in`).  Every
+        prop of every frame passes here: the reflector's bounds and the camera are read
+        once, and a prop that is not within those bounds costs one ``GetBounds``."""
+        if not self.centre_enclosed:
+            return list(props)
+        x0, x1, y0, y1, z0, z1 = self.actor.GetBounds()
+        cx, cy, cz = self.renderer.GetActiveCamera().GetPosition()
+        if x0 <= cx <= x1 and y0 <= cy <= y1 and z0 <= cz <= z1:
+            return list(props)  # from inside, what the mirror holds shows in it
+        kept = []
+        for prop in props:
+            b = prop.GetBounds()
+            within = (
+                b is not None
+                and x0 <= b[0] <= b[1] <= x1
+                and y0 <= b[2] <= b[3] <= y1
+                and z0 <= b[4] <= b[5] <= z1
+            )
+            if not (within and self._encloses(prop, b)):
+                kept.append(prop)
+        return kept
+
     def shuts_in(self, prop: vtkProp3D) -> bool:
         """Whether the reflector's surface shuts ``prop`` in, out of reach of every mirror
         ray from its outside: the reflector's own centre enclosed (its last shape check),
         the prop's bounds inside the reflector's, its centre enclosed too
         (:func:`~pvenvmap.render.actor_data.encloses`), and the camera outside the
-        reflector's bounds (from inside, the prop shows in the mirror).  The ray caster is
-        built once per full shape check, and only for a prop inside the bounds."""
-        if not self.centre_enclosed:
-            return False
-        bounds = prop.GetBounds()
-        outer = self.actor.GetBounds()
-        # plain comparisons: every prop of every frame passes here, nearly all fail at once
-        if bounds is None or not all(
-            outer[2 * i] <= bounds[2 * i] <= bounds[2 * i + 1] <= outer[2 * i + 1] for i in range(3)
-        ):
-            return False
-        camera = self.renderer.GetActiveCamera().GetPosition()
-        if all(outer[2 * i] <= camera[i] <= outer[2 * i + 1] for i in range(3)):
-            return False
+        reflector's bounds (from inside, the prop shows in the mirror)."""
+        return not self.outside([prop])
+
+    def _encloses(self, prop: vtkProp3D, bounds) -> bool:
+        """Whether the reflector's surface encloses the centre of ``bounds`` (``prop``'s),
+        judged again when the prop changes or a full shape check runs; the ray caster is
+        built once per full shape check, and only for a prop within the bounds."""
         key = (self._shape_checks, actor_data.change_key(prop), tuple(bounds))
         judged = self._shut_in.get(id(prop))
         if judged is None or judged[0] != key:
             if self._caster is None or self._caster[0] != self._shape_checks:
                 surface = actor_data.world_surface(self.actor)
                 self._caster = (self._shape_checks, actor_data.ray_caster(surface))
-            lo, hi = np.asarray(bounds[0::2], dtype=float), np.asarray(bounds[1::2], dtype=float)
-            judged = (key, actor_data.encloses(self._caster[1], 0.5 * (lo + hi)))
+            centre = 0.5 * (np.asarray(bounds[0::2], float) + np.asarray(bounds[1::2], float))
+            judged = (key, actor_data.encloses(self._caster[1], centre))
             self._shut_in[id(prop)] = judged
         return judged[1]
 

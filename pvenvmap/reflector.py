@@ -144,8 +144,7 @@ class DynamicReflection:
         """What the reflector can reflect: the renderer's props but itself and what its
         surface shuts in (a cube inside a mirror globe is out of reach of every mirror ray
         from its outside, and drawn in the captures it hid what lies beyond it)."""
-        props = scene_props(self.renderer, exclude=(self.actor,))
-        return [p for p in props if not self.checks.shuts_in(p)]
+        return self.checks.outside(scene_props(self.renderer, exclude=(self.actor,)))
 
     # -- which method ----------------------------------------------------------------
     def _choose(self, data: vtkDataSet, props: Sequence[vtkProp3D]) -> str:
