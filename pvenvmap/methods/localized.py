@@ -386,9 +386,16 @@ class LocalizedMethod(CubeMapMethod):
         )
         fars, drawn = [], set()
         for name, props, capture, distance, before_face, depths_only in layers:
-            if not props and depths_only:
+            if not props:
+                # Nothing to draw: no depths, and a capture renderer's background is one
+                # colour (what lies behind the objects comes as props: the backdrop's
+                # skybox), so the background layer is that colour in every direction,
+                # one texel of it, which the search's lookups all read.
                 distance.target.ensure_size(1, 1)
                 distance.target.clear((1.0, 1.0, 1.0))
+                if not depths_only:
+                    self.back_map.ensure_size(1, 1)
+                    self.back_map.clear(job.background)
                 self._layer_keys.pop(name, None)
                 fars.append(1.0)
                 continue

@@ -46,8 +46,10 @@ void main()
 DECODE_GLSL = """
 float pvenvmapDecodeDepth(vec3 texel)
 {
-  vec3 bytes = floor(texel * 255.0 + 0.5);
-  return (bytes.r * 65536.0 + bytes.g * 256.0 + bytes.b) / 16777214.0;
+  // The bytes' weights applied to the normalized channels directly: rounding each to its
+  // byte first changes no depth by more than a float's last bit, and cost the search a
+  // twentieth of its time (llvmpipe, the chart's bowl).
+  return dot(texel, vec3(255.0 * 65536.0, 255.0 * 256.0, 255.0) / 16777214.0);
 }
 """
 

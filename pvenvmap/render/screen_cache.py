@@ -106,7 +106,8 @@ class ScreenCache:
         self.renderer.SetBackgroundAlpha(0.0)  # alpha 0: no reflector at this pixel
         self.renderer.AutomaticLightCreationOff()
         self.renderer.SetUseDepthPeeling(False)
-        self.target = RenderTarget(render_window)
+        # written by the search's quad, which tests no depth
+        self.target = RenderTarget(render_window, depth=False)
         self.key = None  # what the colours it holds were drawn for (the caller's key)
         self.draws = 0
 
@@ -125,21 +126,20 @@ class ScreenCache:
         self,
         actor: vtkActor,
         renderer: vtkRenderer,
-        target: RenderTarget | None = None,
+        target: RenderTarget,
         *,
         rect: tuple[int, int, int, int] | None = None,
     ) -> None:
-        """Draw ``actor`` alone as ``renderer``'s camera sees it into the cache, or into
-        ``target`` (window-sized, as the cache is).
+        """Draw ``actor`` alone as ``renderer``'s camera sees it into ``target`` (with a
+        depth buffer), sized to the window as the cache is.
 
         The actor's program must write what the target holds while this runs (the
-        caller sets it to): its bare reflection colour with alpha 1 for the cache.
+        caller sets it to: the rays the search then fills the cache from).
         With ``rect`` (``(x0, y0, width, height)`` px, holding all the actor covers) only
         that rectangle is cleared first: the rest keeps what it held.
         """
         width, height = self._window.GetActualSize()
         self.target.ensure_size(max(int(width), 1), max(int(height), 1))
-        target = self.target if target is None else target
         target.ensure_size(*self.target.size)
         ren = self.renderer
         props = ren.GetViewProps()
