@@ -60,6 +60,38 @@ def test_a_skybox_shows_in_the_mirror_in_each_reflected_direction(skybox_texture
         assert np.abs(got - expected[direction]).max() < 40, (direction, got, expected[direction])
 
 
+@pytest.mark.parametrize("method", ["spheremap", "cubemap", "localized"])
+def test_a_skybox_makes_no_map_again_while_nothing_changes(method):
+    """VTK's skybox marks its own mapper modified when it first draws (it makes its shader
+    then): keyed on the mapper, every map made on a skybox's first frame was made again on
+    the second still frame ([1, 2, 2, 2] captures).  A new texture still remakes the map."""
+
+    def solid(colours):
+        faces = [pv.Texture(np.tile(np.array(c, np.uint8), (4, 4, 1))).to_image() for c in colours]
+        return pv.Texture(faces)
+
+    first, grey = solid(COLOURS), solid([(128, 128, 128)] * 6)
+    pl = pv.Plotter(off_screen=True, window_size=(96, 96))
+    pl.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
+    sky = first.to_skybox()
+    pl.add_actor(sky)
+    actor = pl.add_mesh(pv.Sphere(), dynamic_reflection={"method": method})
+    reflection = pl.reflections[actor]
+    try:
+        captures = []
+        for _ in range(4):
+            pl.render()
+            pl.screenshot()
+            captures.append(reflection.captures)
+        assert captures == [1, 1, 1, 1]
+        sky.SetTexture(grey)
+        pl.render()
+        assert reflection.captures == 2
+    finally:
+        first.ReleaseGraphicsResources(pl.render_window)  # no longer the skybox's
+        pl.close()
+
+
 def test_overlays_and_props_without_bounds_never_break_a_capture_or_show_in_it(skybox_texture):
     pl = pv.Plotter(off_screen=True, window_size=(SIZE, SIZE))
     pl.background_color = "white"

@@ -371,7 +371,10 @@ class LocalizedMethod(CubeMapMethod):
         if len(far) == len(job.props):
             self.back_layer = BACK_NONE
             return
-        self.back_layer = BACK_OBJECTS if far else BACK_SKY
+        # A skybox (the backdrop's, or the user's) lies at infinity and leaves no depth:
+        # behind the near objects there is then nothing to search, only the sky to look up.
+        at_finite_distance = [prop for prop in far if not prop.IsA("vtkSkybox")]
+        self.back_layer = BACK_OBJECTS if at_finite_distance else BACK_SKY
         # The main faces' field of view, so that one direction-to-texel mapping serves all.
         scale = self.capture_scale(job.face_size)
         size = max(job.face_size // BACK_DIVISOR, 16)
@@ -581,11 +584,15 @@ class LocalizedMethod(CubeMapMethod):
 
 
 def _unlit(props) -> bool:
-    """Whether no light changes what ``props`` show: none, or unlit actors only, none of
-    them another reflector (whose picture changes with its own map)."""
+    """Whether no light changes what ``props`` show: none, or skyboxes (their texture alone,
+    whatever their property says) and unlit actors only, none of them another reflector
+    (whose picture changes with its own map)."""
     return all(
-        p.IsA("vtkActor")
-        and not p.GetProperty().GetLighting()
-        and p.GetProperty().GetTexture(surface_shader.TEXTURE_NAME) is None
+        p.IsA("vtkSkybox")
+        or (
+            p.IsA("vtkActor")
+            and not p.GetProperty().GetLighting()
+            and p.GetProperty().GetTexture(surface_shader.TEXTURE_NAME) is None
+        )
         for p in props
     )

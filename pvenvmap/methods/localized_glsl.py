@@ -14,8 +14,8 @@ LINEAR_STEPS = 12
 
 BACK_NONE, BACK_OBJECTS, BACK_SKY = 0, 1, 2
 """What the background layer (the scene without the objects near the reflector) holds:
-nothing captured (no object is near), the far objects, or the background alone (every
-object is near); ``PVENVMAP_BACK_LAYER`` in the search."""
+nothing captured (no object is near), the far objects, or the background alone, with any
+skybox (every object is near); ``PVENVMAP_BACK_LAYER`` in the search."""
 
 BACK_STEPS = 8
 """Linear search steps through the background layer, from where the ray went hidden."""
@@ -105,8 +105,8 @@ bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D bac
   // background layer (the scene without the near objects).
   vec2 uv;
 #if PVENVMAP_BACK_LAYER == {BACK_SKY}
-  // The layer holds the background alone (every object is near): nothing to search
-  // for in it, only whether the ray is inside a near object.
+  // The layer holds what lies at infinity alone (every object is near: the background,
+  // a skybox): nothing to search for in it, only whether the ray is inside a near object.
   for (int i = 0; i < 3; ++i)
   {{
     float s = 0.995 * float(i) / {float(BACK_STEPS)};

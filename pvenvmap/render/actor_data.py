@@ -324,6 +324,8 @@ def redraw_key(prop: vtkProp3D) -> tuple:
     :func:`change_key`); other props key on their redraw time.
     """
     redraw_time = prop.GetRedrawMTime()  # also brings the mapper's input up to date
+    if prop.IsA("vtkSkybox"):
+        return _skybox_key(prop)
     if not prop.IsA("vtkActor"):
         return (_address(prop), prop.GetVisibility(), redraw_time)
     # Not its shader property, as VTK's redraw time does not count it: a reflector swaps
@@ -342,6 +344,31 @@ def redraw_key(prop: vtkProp3D) -> tuple:
         prop.GetForceTranslucent(),
         tuple(prop.GetMatrix().GetData()),
         tuple((_address(part), part.GetMTime()) if part is not None else None for part in parts),
+    )
+
+
+def _skybox_key(skybox) -> tuple:
+    """What a skybox shows: its texture, projection and placement, not its mapper, which
+    VTK's skybox marks modified when it first draws (it makes its shader then, and again
+    only when the projection or the gamma correction change, which the key holds): keyed
+    on the mapper, every map made on a skybox's first frame was made again on the next."""
+    texture = skybox.GetTexture()
+    images = ()
+    if texture is not None:  # a cube map's six images are its port's connections
+        images = tuple(
+            texture.GetInputDataObject(0, i).GetMTime()
+            for i in range(texture.GetNumberOfInputConnections(0))
+        )
+    return (
+        _address(skybox),
+        skybox.GetVisibility(),
+        tuple(skybox.GetMatrix().GetData()),
+        skybox.GetProjection(),
+        skybox.GetGammaCorrect(),
+        tuple(skybox.GetFloorPlane()),
+        tuple(skybox.GetFloorRight()),
+        tuple(skybox.GetFloorTexCoordScale()),
+        (_address(texture), texture.GetMTime(), images) if texture is not None else None,
     )
 
 

@@ -325,24 +325,59 @@ def test_a_recapture_for_the_lights_alone_keeps_the_distance_maps(monkeypatch):
         np.testing.assert_array_equal(image, expected)
 
 
-def test_with_every_object_near_the_background_layer_is_drawn_once():
-    """With no object far, the layer behind the near objects holds the background alone: a
-    turn of the camera (its lights) recaptures the colours but draws none of that layer's
-    faces again, and the picture is a fresh plotter's."""
+def test_with_every_object_near_the_layer_of_a_solid_background_is_one_texel_of_it():
+    """With no object far, the layer behind the near objects holds the background alone; a
+    solid one is one colour in every direction: no face of it is drawn, ever, and the
+    picture, also after a turn of the camera, is a fresh plotter's."""
     from pvenvmap.methods.localized_glsl import BACK_SKY
 
     pl, reflection, _ = _scene()
     pl.screenshot()
     method = reflection.method
     assert method.back_layer == BACK_SKY
+    assert method.back_map.size == (1, 1) and method.back_capture.faces_rendered == 0
+    pl.camera.azimuth = 25.0
+    pl.render()
+    turned = pl.screenshot().astype(int)
+    assert method.back_capture.faces_rendered == 0
+    pl.close()
+    fresh, _, _ = _scene()
+    fresh.camera.azimuth = 25.0
+    expected = fresh.screenshot().astype(int)
+    fresh.close()
+    np.testing.assert_array_equal(turned, expected)
+
+
+def test_with_every_object_near_a_sky_behind_them_is_looked_up_not_searched():
+    """A skybox lies at infinity: with no object far, the layer behind the near objects
+    holds only it, and a hidden ray looks it up in its direction without searching that
+    layer (it was searched as far objects, 8 steps that never met anything).  The layer is
+    drawn once: a turn of the camera (its lights) recaptures the colours but draws none of
+    its faces again, and the picture is a fresh plotter's."""
+    from pvenvmap.methods.localized_glsl import BACK_SKY
+
+    colours = [(255, 0, 0), (0, 255, 0), (0, 0, 255), (255, 255, 0), (0, 255, 255), (255, 0, 255)]
+    faces = [pv.Texture(np.tile(np.array(c, np.uint8), (4, 4, 1))).to_image() for c in colours]
+    sky = pv.Texture(faces)
+
+    def scene():
+        pl, reflection, ball = _scene()
+        pl.add_actor(sky.to_skybox())
+        return pl, reflection, ball
+
+    pl, reflection, _ = scene()
+    pl.screenshot()
+    method = reflection.method
+    assert method.back_layer == BACK_SKY
     drawn, captures = method.back_capture.faces_rendered, reflection.captures
+    assert drawn == 6 and method.back_map.size != (1, 1)
     pl.camera.azimuth = 25.0
     pl.render()
     turned = pl.screenshot().astype(int)
     assert reflection.captures == captures + 1, "the camera's lights moved: a recapture"
-    assert method.back_capture.faces_rendered == drawn, "the background alone: kept"
+    assert method.back_capture.faces_rendered == drawn, "the sky alone: kept"
     pl.close()
-    fresh, _, _ = _scene()
+    fresh, _, _ = scene()
     fresh.camera.azimuth = 25.0
     expected = fresh.screenshot().astype(int)
     fresh.close()
