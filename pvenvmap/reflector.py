@@ -450,12 +450,11 @@ class DynamicReflection:
             self.method.finish(job)  # may render more views (localized's layers)
             self._map_frame = self._pending_frame
             self.captures += 1
-        # The capture drew the scene's actors through the same shader
-        # programs as the main view, and VTK re-sends a program's camera and
-        # light uniforms only once the camera's MTime passes the time they
-        # were last set: without this a still camera's frame draws the scene
-        # with the last capture camera's projection and lights.
-        actor_data.touch_cameras(self.window)
+        # The capture drew the scene's actors through the same shader programs as the
+        # main view, and VTK re-sends a renderer's light uniforms to a program only when
+        # they are newer than the last it received: without this a still camera's frame
+        # draws the scene with the last capture face's lights.
+        actor_data.touch_lights(self.window)
 
     def _job(
         self, props: Sequence[vtkProp3D], lights: Sequence[vtkLight], face_size: int

@@ -41,7 +41,7 @@ from ..render.actor_data import (
     matrix_to_numpy,
     redraw_key,
     surface_distance,
-    touch_cameras,
+    touch_lights,
 )
 from ..render.cube_capture import CubeCapture
 from ..render.distance_pass import DECODE_GLSL, DistancePass
@@ -313,7 +313,7 @@ class LocalizedMethod(CubeMapMethod):
             self_layer=self._layers[0],
             back_layer=self._layers[1],
         )
-        touch_cameras(self.window)
+        touch_lights(self.window)
 
     def _screen_rect(self) -> tuple[int, int, int, int]:
         """The window pixels the reflector can cover (all of the renderer's in a tiled

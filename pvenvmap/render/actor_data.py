@@ -49,11 +49,21 @@ def composite_matrix(renderer: vtkRenderer) -> vtkMatrix4x4:
     return camera.GetCompositeProjectionTransformMatrix(width / max(height, 1), -1.0, 1.0)
 
 
-def touch_cameras(render_window: vtkRenderWindow) -> None:
-    """Mark every renderer's camera in ``render_window`` modified."""
+def touch_lights(render_window: vtkRenderWindow) -> None:
+    """Make every renderer of ``render_window`` send its lights to the programs it draws
+    with again, after another renderer (a capture's) drew through the same programs.
+
+    VTK shares one program per shader source between renderers and sends a renderer's
+    light uniforms to it only when they are newer than the ones it last received
+    (``vtkOpenGLRenderer::UpdateLightingUniforms``: the newest of its lights' and its light
+    collection's times, and for a light kit its camera's).  Marking the light collection
+    modified is enough, where marking the cameras modified (as this once did) also re-ran
+    whatever depends on a camera: a silhouette (``add_mesh(silhouette=True)``) was remade
+    on every frame, and with it every map.
+    """
     renderers = render_window.GetRenderers()
     for i in range(renderers.GetNumberOfItems()):
-        renderers.GetItemAsObject(i).GetActiveCamera().Modified()
+        renderers.GetItemAsObject(i).GetLights().Modified()
 
 
 def mapper_input(actor: vtkActor):
@@ -326,8 +336,24 @@ def redraw_key(prop: vtkProp3D) -> tuple:
     redraw_time = prop.GetRedrawMTime()  # also brings the mapper's input up to date
     if prop.IsA("vtkSkybox"):
         return _skybox_key(prop)
+    if prop.IsA("vtkAssembly"):
+        # Its own time is its parts', which every render of it touches (it pokes each
+        # part's matrix and puts it back): keyed on that time, an assembly beside a mirror
+        # remade the map on every frame.  Its placement and its parts' keys instead.
+        parts = prop.GetParts()
+        return (
+            _address(prop),
+            prop.GetVisibility(),
+            tuple(prop.GetMatrix().GetData()),
+            tuple(redraw_key(parts.GetItemAsObject(i)) for i in range(parts.GetNumberOfItems())),
+        )
     if not prop.IsA("vtkActor"):
         return (_address(prop), prop.GetVisibility(), redraw_time)
+    mapper = prop.GetMapper()
+    if mapper is not None:
+        # A mapper without a lookup table makes its default one when it first draws, which
+        # marks it modified: made now, before a capture keys on it, not after.
+        mapper.GetLookupTable()
     # Not its shader property, as VTK's redraw time does not count it: a reflector swaps
     # its own programs (localized's screen cache), which would recapture every other map.
     parts = (
