@@ -14,23 +14,19 @@ import vtk
 import pvenvmap  # noqa: F401
 
 
-def _raw_vtk_actor(pl):
-    # a mapper without a lookup table makes its default one at its first draw
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputData(pv.Cube(center=(2.5, 0, 0)))
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
-    pl.add_actor(actor)
-    return actor
+def _vtk_actor(actor_class):
+    """A cube drawn by a bare ``vtkPolyDataMapper``, which has no lookup table until its
+    first draw makes the default one."""
 
+    def add(pl):
+        mapper = vtk.vtkPolyDataMapper()
+        mapper.SetInputData(pv.Cube(center=(2.5, 0, 0)))
+        actor = actor_class()
+        actor.SetMapper(mapper)
+        pl.add_actor(actor)
+        return actor
 
-def _lod_actor(pl):
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputData(pv.Cube(center=(2.5, 0, 0)))
-    actor = vtk.vtkLODActor()
-    actor.SetMapper(mapper)
-    pl.add_actor(actor)
-    return actor
+    return add
 
 
 def _assembly(pl):
@@ -47,8 +43,8 @@ def _clip_plane_widget(pl):
 
 
 PROPS = {
-    "raw VTK actor": _raw_vtk_actor,
-    "vtkLODActor": _lod_actor,
+    "raw VTK actor": _vtk_actor(vtk.vtkActor),
+    "vtkLODActor": _vtk_actor(vtk.vtkLODActor),
     "vtkAssembly": _assembly,
     "add_mesh_clip_plane": _clip_plane_widget,
 }

@@ -325,6 +325,15 @@ def test_a_recapture_for_the_lights_alone_keeps_the_distance_maps(monkeypatch):
         np.testing.assert_array_equal(image, expected)
 
 
+def _fresh_and_turned(scene, azimuth=25.0):
+    """What a fresh plotter of ``scene()`` draws with its camera turned by ``azimuth``."""
+    fresh = scene()[0]
+    fresh.camera.azimuth = azimuth
+    image = fresh.screenshot().astype(int)
+    fresh.close()
+    return image
+
+
 def test_with_every_object_near_the_layer_of_a_solid_background_is_one_texel_of_it():
     """With no object far, the layer behind the near objects holds the background alone; a
     solid one is one colour in every direction: no face of it is drawn, ever, and the
@@ -341,11 +350,7 @@ def test_with_every_object_near_the_layer_of_a_solid_background_is_one_texel_of_
     turned = pl.screenshot().astype(int)
     assert method.back_capture.faces_rendered == 0
     pl.close()
-    fresh, _, _ = _scene()
-    fresh.camera.azimuth = 25.0
-    expected = fresh.screenshot().astype(int)
-    fresh.close()
-    np.testing.assert_array_equal(turned, expected)
+    np.testing.assert_array_equal(turned, _fresh_and_turned(_scene))
 
 
 def test_with_every_object_near_a_sky_behind_them_is_looked_up_not_searched():
@@ -377,8 +382,4 @@ def test_with_every_object_near_a_sky_behind_them_is_looked_up_not_searched():
     assert reflection.captures == captures + 1, "the camera's lights moved: a recapture"
     assert method.back_capture.faces_rendered == drawn, "the sky alone: kept"
     pl.close()
-    fresh, _, _ = scene()
-    fresh.camera.azimuth = 25.0
-    expected = fresh.screenshot().astype(int)
-    fresh.close()
-    np.testing.assert_array_equal(turned, expected)
+    np.testing.assert_array_equal(turned, _fresh_and_turned(scene))
