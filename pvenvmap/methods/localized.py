@@ -257,8 +257,7 @@ class LocalizedMethod(CubeMapMethod):
             self._distance_key = job.geometry_key
         self._far = float(far)
         self._centre = np.asarray(job.centroid, dtype=float)
-        bounds = np.asarray(self.actor.GetBounds(), dtype=float)
-        self._radius = max(0.5 * float(np.linalg.norm(bounds[1::2] - bounds[0::2])), 1e-12)
+        self._radius = self._current_radius()
         self._set_search_floats()  # the self layer's start offset follows the radius
         # From inside a closed body (an airplane's fuselage) the layer would hold only the
         # inside of its walls, and rays from the outside meet it falsely: no layer there.
@@ -288,6 +287,7 @@ class LocalizedMethod(CubeMapMethod):
         if interactive:
             self._use("quick")
             return
+        self._follow_radius()
         if not screen_cache.can_cache(self.actor):
             self._use("search")
             return
@@ -296,6 +296,18 @@ class LocalizedMethod(CubeMapMethod):
             self._search_screen()
             self.screen.key = key
         self._use("cached")
+
+    def _current_radius(self) -> float:
+        bounds = np.asarray(self.actor.GetBounds(), dtype=float)
+        return max(0.5 * float(np.linalg.norm(bounds[1::2] - bounds[0::2])), 1e-12)
+
+    def _follow_radius(self) -> None:
+        """The search's steps and start offset follow the reflector's size, also where it
+        changed without a capture (turned or resized about its centre: the map stays)."""
+        radius = self._current_radius()
+        if radius != self._radius:
+            self._radius = radius
+            self._set_search_floats()
 
     def _search_screen(self) -> None:
         """The reflector's rays drawn alone as the main camera sees them, then searched."""

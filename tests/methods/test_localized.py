@@ -193,3 +193,42 @@ def test_a_ray_is_in_front_of_its_own_layer_only_where_the_layer_holds_a_surface
 def test_the_true_mirror_targets_at_256_px(scene, psnr, wrong):
     error = regimes.true_mirror_error(scene, "localized", resolution=256, window=256)
     assert error["psnr"] >= psnr and error["wrong_fraction"] <= wrong, error
+
+
+@pytest.mark.parametrize("change", ["turned", "points scaled"])
+def test_a_mirror_resized_without_a_recapture_searches_at_its_new_size(change):
+    """Turned or resized about its centre, a mirror keeps its map (the centre did not
+    move), but its search steps and start offset follow its size: they kept the size the
+    map was made at (a sphere scaled by 1.2 through its points: 26 pixels of the floor's
+    horizon in it differed from a fresh plotter's, by up to 179/255)."""
+
+    def scene():
+        pl = pv.Plotter(off_screen=True, window_size=(200, 150))
+        pl.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
+        pl.add_mesh(pv.Plane(center=(0, 0, -1.2), i_size=8, j_size=8), color="tan")
+        mirror = pl.add_mesh(
+            pv.Sphere(theta_resolution=40, phi_resolution=40),
+            dynamic_reflection={"method": "localized"},
+        )
+        pl.camera_position = [(4, -4, 2.5), (0, 0, 0), (0, 0, 1)]
+        return pl, mirror
+
+    def apply(mirror):
+        if change == "turned":
+            mirror.orientation = (0, 30, 10)
+        else:
+            points = mirror.mapper.dataset.points
+            points[:] = points * 1.2
+
+    pl, mirror = scene()
+    pl.screenshot()
+    apply(mirror)
+    pl.render()
+    changed = pl.screenshot().astype(int)
+    assert pl.reflections[mirror].captures == 1  # the map is kept
+    pl.close()
+    fresh, mirror = scene()
+    apply(mirror)
+    expected = fresh.screenshot().astype(int)
+    fresh.close()
+    assert np.count_nonzero(np.abs(changed - expected).max(axis=-1) > 8) == 0
