@@ -116,6 +116,8 @@ class LocalizedMethod(CubeMapMethod):
         self.self_distance = DistancePass(self.window)
         self.self_layer = False
         self._self_key = None  # what the self layer was captured for
+        self._self_job: CaptureJob | None = None  # the capture it was made in
+        self._view: tuple | None = None  # the last face_view's arguments
         # The scene without the objects near the reflector, coarser: what they hide.
         self.back_capture = CubeCapture(self.window)
         self.back_map = RenderTarget(self.window)  # trades storage with its capture's atlas
@@ -262,6 +264,7 @@ class LocalizedMethod(CubeMapMethod):
         # From inside a closed body (an airplane's fuselage) the layer would hold only the
         # inside of its walls, and rays from the outside meet it falsely: no layer there.
         self.self_layer = job.concave and not job.centre_enclosed
+        self._self_job = job if self.self_layer else None
         if self.self_layer:
             self._capture_self(job)
         self._capture_background(job)
@@ -288,6 +291,11 @@ class LocalizedMethod(CubeMapMethod):
             self._use("quick")
             return
         self._follow_radius()
+        if self._self_job is not None:
+            # The layer of itself follows the reflector where the map does not: reshaped
+            # about its centre, or drawn flat, as wires or points since it was captured
+            # (done already when nothing of that changed).
+            self._capture_self(self._self_job)
         if not screen_cache.can_cache(self.actor):
             self._use("search")
             return
@@ -483,8 +491,13 @@ class LocalizedMethod(CubeMapMethod):
         recapture for the camera's lights (every frame of a scripted orbit) keeps it.
         """
         scale = self.capture_scale(job.face_size)
+        prop = self.actor.GetProperty()
         key = (
             change_key(self.actor),
+            # the normals it holds are the facets' when it is drawn flat, and only its wires
+            # or points are drawn in the layer when it is drawn so
+            prop.GetInterpolation(),
+            prop.GetRepresentation(),
             tuple(np.asarray(job.centroid, dtype=float)),
             job.face_size,
             scale,
@@ -494,12 +507,31 @@ class LocalizedMethod(CubeMapMethod):
             return
         self._self_key = key
         clip = clipping_range(job.centroid, [self.actor.GetBounds()], scale=scale)
+        drawn_with = self.program
+        self._use("normals")
+        # Its normals, not its colours: a translucent reflector would be drawn through the
+        # capture's translucent pass and its normals blended (a mirror bowl at opacity 0.5
+        # lost its self-reflections, 3,103 pixels off the opaque one's, blended).
+        forced_opaque = self.actor.GetForceOpaque()
+        self.actor.ForceOpaqueOn()
+        view = self._view  # the faces turn the lookup to themselves: turned back after
+        try:
+            self._capture_self_faces(job, scale, clip)
+        finally:
+            self.actor.SetForceOpaque(forced_opaque)
+            self._use(drawn_with)
+            if view is not None:
+                self.face_view(view[0], parallel=view[1], eye_position=view[2])
+        atlas = self.self_capture.atlas
+        self.self_map.ensure_size(*atlas.size)
+        self._copier.copy(atlas, self.self_map, (0, 0, *atlas.size))
+        self.self_distance.run(atlas, *clip)
+        self._self_far = float(clip[1])
 
+    def _capture_self_faces(self, job: CaptureJob, scale: float, clip) -> None:
         def turn_to(eye_to_world: np.ndarray, eye_position: np.ndarray) -> None:
             self.face_view(eye_to_world, parallel=False, eye_position=eye_position)
 
-        drawn_with = self.program
-        self._use("normals")
         self.self_capture.capture(
             props=[self.actor],
             lights=job.lights,
@@ -511,17 +543,12 @@ class LocalizedMethod(CubeMapMethod):
             clip=clip,
             before_face=turn_to,
         )
-        self._use(drawn_with)
-        atlas = self.self_capture.atlas
-        self.self_map.ensure_size(*atlas.size)
-        self._copier.copy(atlas, self.self_map, (0, 0, *atlas.size))
-        self.self_distance.run(atlas, *clip)
-        self._self_far = float(clip[1])
 
     def face_view(
         self, eye_to_map: np.ndarray, *, parallel: bool, eye_position: np.ndarray
     ) -> None:
         super().face_view(eye_to_map, parallel=parallel, eye_position=eye_position)
+        self._view = (eye_to_map, parallel, eye_position)
         self._set_search_uniforms(np.asarray(eye_position, dtype=float) - self._centre)
 
     def _search_floats(self) -> tuple[float, ...]:

@@ -232,3 +232,81 @@ def test_a_mirror_resized_without_a_recapture_searches_at_its_new_size(change):
     expected = fresh.screenshot().astype(int)
     fresh.close()
     assert np.count_nonzero(np.abs(changed - expected).max(axis=-1) > 8) == 0
+
+
+def _bowl_scene():
+    pl = pv.Plotter(off_screen=True, window_size=(200, 150))
+    pl.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
+    pl.add_mesh(pv.Plane(center=(0, 0, -1.2), i_size=8, j_size=8), color="tan")
+    bowl = pv.Sphere(
+        radius=1.0, start_phi=70, end_phi=180, theta_resolution=48, phi_resolution=48
+    ).rotate_x(80)
+    mirror = pl.add_mesh(bowl, dynamic_reflection={"method": "localized"})
+    pl.camera_position = [(4, -4, 2.5), (0, 0, 0), (0, 0, 1)]
+    return pl, mirror
+
+
+def _squash(mirror):
+    points = mirror.mapper.dataset.points
+    points[:] = points * np.array([1.0, 1.0, 0.6])
+
+
+CHANGES = {
+    "translucent": lambda mirror: setattr(mirror.prop, "opacity", 0.5),
+    "flat": lambda mirror: mirror.prop.SetInterpolationToFlat(),
+    "wireframe": lambda mirror: setattr(mirror.prop, "style", "wireframe"),
+    "squashed about its centre": _squash,
+}
+
+
+@pytest.mark.parametrize("change", list(CHANGES))
+def test_a_concave_mirrors_layer_of_itself_is_what_a_fresh_plotter_makes(change):
+    """The layer a concave mirror holds of itself is the same whatever came before: a
+    translucent bowl's was drawn through the capture's translucent pass, its normals
+    blended (3,103 pixels off, also in a fresh plotter); one turned flat, to wires, or
+    squashed about its centre after its first frame kept the layer of the smooth, whole,
+    unsquashed bowl (378, 1,434 pixels off: the map, whose centre did not move, is kept, and
+    the layer was made only with it).  Squashed, its centroid moves and the map is made
+    again; the picture is a fresh plotter's either way."""
+    apply = CHANGES[change]
+    pl, mirror = _bowl_scene()
+    pl.screenshot()
+    apply(mirror)
+    pl.render()
+    changed = pl.screenshot().astype(int)
+    reflection = pl.reflections[mirror]
+    assert reflection.method.self_layer
+    # a property changed keeps the map; squashed, the bowl's centroid moved: recaptured
+    assert reflection.captures == (2 if change == "squashed about its centre" else 1)
+    pl.close()
+    fresh, mirror = _bowl_scene()
+    apply(mirror)
+    expected = fresh.screenshot().astype(int)
+    fresh.close()
+    assert np.count_nonzero(np.abs(changed - expected).max(axis=-1) > 8) == 0
+
+
+def test_a_translucent_concave_mirror_reflects_itself_as_the_opaque_one_does():
+    """At opacity 0.5 the mirror is the opaque one's picture blended with what lies behind
+    it: where the opaque bowl shows itself (its inside, reflected), so must the translucent
+    one, 0.5 of it; its layer of itself was blended by VTK's translucent pass and showed
+    little of it."""
+
+    def pictures(opacity):
+        pl, mirror = _bowl_scene()
+        mirror.prop.opacity = opacity
+        mirrored = pl.screenshot().astype(float)
+        mirror.visibility = False
+        pl.render()
+        behind = pl.screenshot().astype(float)
+        pl.close()
+        return mirrored, behind
+
+    opaque, behind = pictures(1.0)
+    half, _ = pictures(0.5)
+    inside = np.abs(opaque - behind).max(axis=-1) > 40  # where the bowl shows at all
+    blended = 0.5 * opaque + 0.5 * behind
+    error = np.abs(half - blended).max(axis=-1)[inside]
+    # measured: mean 9.2/255, 5% of the pixels over 40 (VTK's order-independent blending
+    # is not an exact half); before, 28.9 and 29%
+    assert error.mean() < 15 and np.mean(error > 40) < 0.1, (error.mean(), np.mean(error > 40))
