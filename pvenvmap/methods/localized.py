@@ -31,27 +31,23 @@ from typing import TYPE_CHECKING, ClassVar
 import numpy as np
 
 from ..geometry.camera_rays import screen_rect
-from ..geometry.shape import bounds_distance
 from ..geometry.sizing import clipping_range
 from ..render import screen_cache, surface_shader
 from ..render.actor_data import (
     change_key,
     composite_matrix,
-    far_side_actor,
     matrix_to_numpy,
-    redraw_key,
-    surface_distance,
     touch_lights,
 )
 from ..render.cube_capture import CubeCapture
 from ..render.distance_pass import DECODE_GLSL, DistancePass
 from ..render.framebuffers import RenderTarget
-from ..render.proxies import ProxyCache
 from ..render.screen_cache import ScreenCache
 from .base import CaptureJob
 from .cubemap import CubeMapMethod, cube_lookup_glsl
+from .localized_behind import LayersBehindNearObjects
 from .localized_deferred import FLOATS, GBUFFER_IMPL, SAMPLERS, DeferredSearch
-from .localized_glsl import BACK_NONE, BACK_OBJECTS, BACK_SKY, LOCALIZED_IMPL, SEARCH_GLSL
+from .localized_glsl import BACK_NONE, BACK_OBJECTS, LOCALIZED_IMPL, SEARCH_GLSL
 from .registry import register
 
 if TYPE_CHECKING:
@@ -88,17 +84,9 @@ _READ_CACHE = """
       : texture(pvenvmapTexture, pvenvmapCubeMap(pvenvmapR)).rgb;
 """
 
-BACK_RATIO = 4.0
-"""Objects nearer than this many reflector radii (surface distance) are left out of the
-background layer, which holds what they hide from the capture point; their far sides
-(front faces culled) make the shell layer's depths."""
-
-BACK_DIVISOR = 4
-"""The background and shell layers' faces are this many times coarser than the main faces."""
-
 
 @register
-class LocalizedMethod(CubeMapMethod):
+class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
     """``method="localized"``: the cube map searched along each fragment's own ray."""
 
     name: ClassVar[str] = "localized"
@@ -118,25 +106,12 @@ class LocalizedMethod(CubeMapMethod):
         self._self_key = None  # what the self layer was captured for
         self._self_job: CaptureJob | None = None  # the capture it was made in
         self._view: tuple | None = None  # the last face_view's arguments
-        # The scene without the objects near the reflector, coarser: what they hide.
-        self.back_capture = CubeCapture(self.window)
-        self.back_map = RenderTarget(self.window)  # trades storage with its capture's atlas
-        self.back_distance = DistancePass(self.window)
-        self.shell_capture = CubeCapture(self.window)
-        self.shell_distance = DistancePass(self.window)
-        self.back_layer = BACK_NONE
+        self._init_layers_behind()
         self._layers = (False, BACK_NONE)  # the layers the installed shader searches
-        self._back_far = 1.0
-        self._shell_far = 1.0
-        # id(actor) -> (actor, its far-side stand-in or None, the change key it was made at)
-        self._far_sides: dict[int, tuple] = {}
-        self._back_proxies = ProxyCache()  # the background drawn at its own, coarser detail
-        self._distances: dict[int, tuple] = {}  # id(prop) -> (prop, change key, distance)
         self._far = 1.0
         self._self_far = 1.0
         # geometry keys (CaptureJob.geometry_key) the distance maps were made for
         self._distance_key = None
-        self._layer_keys: dict[str, tuple] = {}  # "back"/"shell" -> (key, far plane)
         self._centre = np.zeros(3)
         self._radius = 1.0
         # The reflection colours the main view reads, searched once per pixel.
@@ -362,128 +337,6 @@ class LocalizedMethod(CubeMapMethod):
         if self._code is not None:
             self._replace_code(self._code_for(self._variant))
 
-    def _capture_background(self, job: CaptureJob) -> None:
-        """What the objects near the reflector hide: the background and shell layers.
-
-        The background layer is the scene without the near objects; the shell layer holds
-        the depths of their far sides (front faces culled, as the centre sees them).  A ray
-        that passes behind a near object is inside it while it is in front of its shell,
-        and meets what the background layer holds once it is beyond.
-        """
-        near = BACK_RATIO * self._radius
-        far, shells = [], []
-        for prop in job.props:
-            close = bounds_distance(job.centroid, prop.GetBounds()) < near and (
-                self._surface_distance(prop, job.centroid) < near
-            )
-            if not close:
-                far.append(prop)
-            elif prop.IsA("vtkActor") and (shell := self._far_side(prop)) is not None:
-                shells.append(shell)
-        present = {id(prop) for prop in job.props}
-        self._distances = {k: v for k, v in self._distances.items() if k in present}
-        kept = {id(shell) for shell in shells}
-        for key, (_, shell, _) in list(self._far_sides.items()):
-            if shell is None or id(shell) not in kept:
-                if shell is not None:
-                    shell.ReleaseGraphicsResources(self.window)
-                del self._far_sides[key]
-        if len(far) == len(job.props):
-            self.back_layer = BACK_NONE
-            return
-        # A skybox (the backdrop's, or the user's) lies at infinity and leaves no depth:
-        # behind the near objects there is then nothing to search, only the sky to look up.
-        at_finite_distance = [prop for prop in far if not prop.IsA("vtkSkybox")]
-        self.back_layer = BACK_OBJECTS if at_finite_distance else BACK_SKY
-        # The main faces' field of view, so that one direction-to-texel mapping serves all.
-        scale = self.capture_scale(job.face_size)
-        size = max(job.face_size // BACK_DIVISOR, 16)
-        if self.options.decimate:
-            far = self._back_proxies.select(far, job.centroid, size)
-        # (name, props, capture, distance map, before each face, whether only its depths
-        # are used: then a recapture for the lights alone has nothing to draw)
-        layers = (
-            ("back", far, self.back_capture, self.back_distance, job.before_view, False),
-            # stand-ins only: no other reflector's lookup to turn to the face cameras
-            ("shell", shells, self.shell_capture, self.shell_distance, None, True),
-        )
-        fars, drawn = [], set()
-        for name, props, capture, distance, before_face, depths_only in layers:
-            if not props:
-                # Nothing to draw: no depths, and a capture renderer's background is one
-                # colour (what lies behind the objects comes as props: the backdrop's
-                # skybox), so the background layer is that colour in every direction,
-                # one texel of it, which the search's lookups all read.
-                distance.target.ensure_size(1, 1)
-                distance.target.clear((1.0, 1.0, 1.0))
-                if not depths_only:
-                    self.back_map.ensure_size(1, 1)
-                    self.back_map.clear(job.background)
-                self._layer_keys.pop(name, None)
-                fars.append(1.0)
-                continue
-            # What the layer's depths depend on: the scene's geometry (the job's key)
-            # and which props it draws, at its size.  Colours no light changes (the
-            # background alone, unlit props) are kept as the depths are, keyed by what
-            # they show.
-            key = None
-            kept_whole = depths_only or _unlit(props)
-            if job.geometry_key is not None:
-                key = (job.geometry_key, tuple(p.__this__ for p in props), size, scale)
-                if not depths_only:
-                    key = (*key, tuple(job.background), tuple(redraw_key(p) for p in props))
-            kept = self._layer_keys.get(name)
-            if kept_whole and key is not None and kept is not None and kept[0] == key:
-                fars.append(kept[1])  # the same picture: nothing to draw
-                continue
-            drawn.add(name)
-            clip = (
-                clipping_range(job.centroid, [p.GetBounds() for p in props], scale=scale)
-                if props
-                else job.clip
-            )
-            capture.capture(
-                props=props,
-                lights=job.lights,
-                background=job.background,
-                centroid=job.centroid,
-                frames=self.frames(job.map_frame),
-                face_size=size,
-                scale=scale,
-                clip=clip,
-                before_face=before_face,
-                environment=job.environment,
-            )
-            if key is None or kept is None or kept[0] != key:
-                distance.run(capture.atlas, *clip)
-                self._layer_keys[name] = (key, float(clip[1]))
-            fars.append(float(clip[1]))
-        self._back_far, self._shell_far = fars
-        if "back" in drawn:
-            atlas = self.back_capture.atlas
-            self.back_map.ensure_size(*atlas.size)
-            atlas.exchange(self.back_map)  # the colours shown, without a copy
-
-    def _surface_distance(self, prop, centroid: np.ndarray) -> float:
-        """:func:`surface_distance`, kept while the prop, its data and the centroid stay."""
-        key = (*change_key(prop), tuple(centroid))
-        entry = self._distances.get(id(prop))
-        if entry is None or entry[0] is not prop or entry[1] != key:
-            entry = (prop, key, surface_distance(prop, centroid))
-            self._distances[id(prop)] = entry
-        return entry[2]
-
-    def _far_side(self, actor: vtkActor) -> vtkActor | None:
-        """The actor's depth-only far side, made again when the actor or its data change."""
-        key = change_key(actor)
-        entry = self._far_sides.get(id(actor))
-        if entry is None or entry[0] is not actor or entry[2] != key:
-            if entry is not None and entry[1] is not None:
-                entry[1].ReleaseGraphicsResources(self.window)
-            entry = (actor, far_side_actor(actor), key)
-            self._far_sides[id(actor)] = entry
-        return entry[1]
-
     def _capture_self(self, job: CaptureJob) -> None:
         """The reflector alone, its normals drawn, from its centre into the layer.
 
@@ -620,18 +473,3 @@ class LocalizedMethod(CubeMapMethod):
         self._back_proxies.clear()
         self._distances = {}
         super().release()
-
-
-def _unlit(props) -> bool:
-    """Whether no light changes what ``props`` show: none, or skyboxes (their texture alone,
-    whatever their property says) and unlit actors only, none of them another reflector
-    (whose picture changes with its own map)."""
-    return all(
-        p.IsA("vtkSkybox")
-        or (
-            p.IsA("vtkActor")
-            and not p.GetProperty().GetLighting()
-            and p.GetProperty().GetTexture(surface_shader.TEXTURE_NAME) is None
-        )
-        for p in props
-    )
