@@ -220,18 +220,28 @@ def test_a_mirror_resized_without_a_recapture_searches_at_its_new_size(change):
             points = mirror.mapper.dataset.points
             points[:] = points * 1.2
 
+    changed, expected, captures, _ = _changed_and_fresh(scene, apply)
+    assert captures == 1  # the map is kept
+    assert np.count_nonzero(np.abs(changed - expected).max(axis=-1) > 8) == 0
+
+
+def _changed_and_fresh(scene, apply):
+    """The picture after ``apply(mirror)`` on a plotter that drew a frame before it, a fresh
+    plotter's with ``apply`` done before its first frame, and the first one's captures and
+    whether it holds a layer of itself."""
     pl, mirror = scene()
     pl.screenshot()
     apply(mirror)
     pl.render()
     changed = pl.screenshot().astype(int)
-    assert pl.reflections[mirror].captures == 1  # the map is kept
+    reflection = pl.reflections[mirror]
+    captures, self_layer = reflection.captures, reflection.method.self_layer
     pl.close()
     fresh, mirror = scene()
     apply(mirror)
     expected = fresh.screenshot().astype(int)
     fresh.close()
-    assert np.count_nonzero(np.abs(changed - expected).max(axis=-1) > 8) == 0
+    return changed, expected, captures, self_layer
 
 
 def _bowl_scene():
@@ -268,21 +278,10 @@ def test_a_concave_mirrors_layer_of_itself_is_what_a_fresh_plotter_makes(change)
     unsquashed bowl (378, 1,434 pixels off: the map, whose centre did not move, is kept, and
     the layer was made only with it).  Squashed, its centroid moves and the map is made
     again; the picture is a fresh plotter's either way."""
-    apply = CHANGES[change]
-    pl, mirror = _bowl_scene()
-    pl.screenshot()
-    apply(mirror)
-    pl.render()
-    changed = pl.screenshot().astype(int)
-    reflection = pl.reflections[mirror]
-    assert reflection.method.self_layer
+    changed, expected, captures, self_layer = _changed_and_fresh(_bowl_scene, CHANGES[change])
+    assert self_layer
     # a property changed keeps the map; squashed, the bowl's centroid moved: recaptured
-    assert reflection.captures == (2 if change == "squashed about its centre" else 1)
-    pl.close()
-    fresh, mirror = _bowl_scene()
-    apply(mirror)
-    expected = fresh.screenshot().astype(int)
-    fresh.close()
+    assert captures == (2 if change == "squashed about its centre" else 1)
     assert np.count_nonzero(np.abs(changed - expected).max(axis=-1) > 8) == 0
 
 
