@@ -201,9 +201,11 @@ class Reflections:
     def _on_render(self, renderer: vtkRenderer, _obj=None, _event=None) -> None:
         self._prune()
         mine = [r for r in self._items.values() if r.renderer is renderer]
+        failed: dict[int, str] = {}
         for reflection in mine:
             reflection.prepare()
-        failed: dict[int, str] = {}
+        for reflection in mine:
+            _guarded(failed, reflection, reflection.update_shading)
         prop_keys: dict = {}  # the frame's key of each prop, made once for all reflections
         frame_budget = budget.FaceBudget(None)
         if interaction.interactive(renderer.GetRenderWindow()):

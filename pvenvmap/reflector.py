@@ -486,6 +486,14 @@ class DynamicReflection:
         """
         self.method.prepare(self.renderer.GetBackground())
 
+    def update_shading(self) -> None:
+        """Bring the reflector's program up to its material before any reflection of the
+        frame captures: another's faces draw it (a mirror whose metallic changed was drawn
+        in the map of the mirror updated before it with its old material, for good)."""
+        data = actor_data.mapper_input(self.actor)
+        if data is not None and data.GetNumberOfPoints():
+            self.method.update_shading(data)
+
     def face_view(
         self,
         eye_to_world: np.ndarray,

@@ -355,3 +355,40 @@ def test_a_colour_mapped_metal_is_tinted_by_its_scalars_as_vtks_pbr_tints_it(tmp
     top, bottom = image[SIZE // 2 - 30, SIZE // 2], image[SIZE // 2 + 30, SIZE // 2]
     assert top[0] > 150 and top[2] < 60, top
     assert bottom[2] > 150 and bottom[0] < 60, bottom
+
+
+def test_a_mirrors_material_changed_shows_in_the_other_mirrors_map_at_once():
+    """Each reflection brought its program up to its material in its own turn of the frame:
+    a mirror updated before another whose metallic changed drew it, in its map, with the
+    old material, for good (101 pixels of it off a fresh plotter's).  Every reflection's
+    program now follows its material before any of the frame's captures."""
+
+    def scene():
+        pl = pv.Plotter(off_screen=True, window_size=(200, 150))
+        pl.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
+        pl.add_mesh(pv.Plane(center=(0, 0, -1.2), i_size=8, j_size=8), color="tan")
+        pl.add_mesh(pv.Sphere(radius=0.6, center=(-0.8, 0, 0)), dynamic_reflection=True)
+        other = pl.add_mesh(
+            pv.Sphere(radius=0.6, center=(0.8, 0.3, 0)),
+            dynamic_reflection=True,
+            pbr=True,
+            metallic=1.0,
+            roughness=0.2,
+        )
+        pl.camera_position = [(4, -4, 2.5), (0, 0, 0), (0, 0, 1)]
+        return pl, other
+
+    pl, other = scene()
+    pl.screenshot()
+    other.prop.metallic = 0.3
+    for _ in range(3):
+        pl.render()
+    changed = pl.screenshot().astype(int)
+    pl.close()
+    fresh, other = scene()
+    other.prop.metallic = 0.3
+    fresh.screenshot()
+    fresh.render()  # the first of two mirrors that see each other follows the other's map
+    expected = fresh.screenshot().astype(int)
+    fresh.close()
+    assert np.count_nonzero(np.abs(changed - expected).max(axis=-1) > 8) <= 5
