@@ -261,11 +261,19 @@ def _squash(mirror):
     points[:] = points * np.array([1.0, 1.0, 0.6])
 
 
+def _widen(mirror):
+    # across its plane of symmetry (its centroid stays): the map is kept, the layer of
+    # itself must not be (a deforming bowl was 724-1,686 pixels off a fresh plotter's)
+    points = mirror.mapper.dataset.points
+    points[:] = points * np.array([1.3, 1.0, 1.0])
+
+
 CHANGES = {
     "translucent": lambda mirror: setattr(mirror.prop, "opacity", 0.5),
     "flat": lambda mirror: mirror.prop.SetInterpolationToFlat(),
     "wireframe": lambda mirror: setattr(mirror.prop, "style", "wireframe"),
     "squashed about its centre": _squash,
+    "widened across its plane of symmetry": _widen,
 }
 
 
