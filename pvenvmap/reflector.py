@@ -364,7 +364,7 @@ class DynamicReflection:
         props = self._scene_props()
         self._props_state = _props_state(props, prop_keys)
         self._switch_method_if_chosen(data, props)
-        self.method.update_shading(data)
+        self.method.update_shading(data)  # again: a method just switched to; a failure stops
         face_size = self.next_face_size()
         lights = world_lights(self.renderer)  # once a frame: the key and the capture share it
         self.method.scene_lights = lights  # a PBR material's highlights
@@ -491,8 +491,8 @@ class DynamicReflection:
         frame captures: another's faces draw it (a mirror whose metallic changed was drawn
         in the map of the mirror updated before it with its old material, for good)."""
         data = actor_data.mapper_input(self.actor)
-        if data is not None and data.GetNumberOfPoints():
-            self.method.update_shading(data)
+        if data is not None and data.GetNumberOfPoints() and actor_data.surface_cell_count(data):
+            self.method.update_shading(data)  # what on_render would shade, as it would
 
     def face_view(
         self,

@@ -368,8 +368,22 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         forced_opaque = self.actor.GetForceOpaque()
         self.actor.ForceOpaqueOn()
         view = self._view  # the faces turn the lookup to themselves: turned back after
+
+        def turn_to(eye_to_world: np.ndarray, eye_position: np.ndarray) -> None:
+            self.face_view(eye_to_world, parallel=False, eye_position=eye_position)
+
         try:
-            self._capture_self_faces(job, scale, clip)
+            self.self_capture.capture(
+                props=[self.actor],
+                lights=job.lights,
+                background=(0.0, 0.0, 0.0),
+                centroid=job.centroid,
+                frames=self.frames(job.map_frame),
+                face_size=job.face_size,
+                scale=scale,
+                clip=clip,
+                before_face=turn_to,
+            )
         finally:
             self.actor.SetForceOpaque(forced_opaque)
             self._use(drawn_with)
@@ -380,22 +394,6 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         self._copier.copy(atlas, self.self_map, (0, 0, *atlas.size))
         self.self_distance.run(atlas, *clip)
         self._self_far = float(clip[1])
-
-    def _capture_self_faces(self, job: CaptureJob, scale: float, clip) -> None:
-        def turn_to(eye_to_world: np.ndarray, eye_position: np.ndarray) -> None:
-            self.face_view(eye_to_world, parallel=False, eye_position=eye_position)
-
-        self.self_capture.capture(
-            props=[self.actor],
-            lights=job.lights,
-            background=(0.0, 0.0, 0.0),
-            centroid=job.centroid,
-            frames=self.frames(job.map_frame),
-            face_size=job.face_size,
-            scale=scale,
-            clip=clip,
-            before_face=turn_to,
-        )
 
     def face_view(
         self, eye_to_map: np.ndarray, *, parallel: bool, eye_position: np.ndarray

@@ -122,9 +122,8 @@ class LayersBehindNearObjects:
                 fars.append(1.0)
                 continue
             # What the layer's depths depend on: the scene's geometry (the job's key)
-            # and which props it draws, at its size.  Colours no light changes (the
-            # background alone, unlit props) are kept as the depths are, keyed by what
-            # they show.
+            # and which props it draws, at its size.  Colours no light changes (a
+            # skybox, unlit props) are kept as the depths are, keyed by what they show.
             key = None
             kept_whole = depths_only or _unlit(props)
             if job.geometry_key is not None:
@@ -136,11 +135,7 @@ class LayersBehindNearObjects:
                 fars.append(kept[1])  # the same picture: nothing to draw
                 continue
             drawn.add(name)
-            clip = (
-                clipping_range(job.centroid, [p.GetBounds() for p in props], scale=scale)
-                if props
-                else job.clip
-            )
+            clip = clipping_range(job.centroid, [p.GetBounds() for p in props], scale=scale)
             capture.capture(
                 props=props,
                 lights=job.lights,
