@@ -204,8 +204,9 @@ class Reflections:
         failed: dict[int, str] = {}
         for reflection in mine:
             reflection.prepare()
-        for reflection in mine:
-            _guarded(failed, reflection, reflection.update_shading)
+        if len(mine) > 1:  # another's capture may draw it before its own turn
+            for reflection in mine:
+                _guarded(failed, reflection, reflection.update_shading)
         prop_keys: dict = {}  # the frame's key of each prop, made once for all reflections
         frame_budget = budget.FaceBudget(None)
         if interaction.interactive(renderer.GetRenderWindow()):
