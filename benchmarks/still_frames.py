@@ -1,7 +1,7 @@
-"""What a still, a dragged and a scripted frame cost under the default and each method, over a
-plain frame (:mod:`pvenvmap.tools.frame_kinds`), on ``pvenvmap demo``'s scene at 1024x768 with
-its mirror sphere and with a million-triangle mirror sphere in its place (the cost of a
-per-fragment search grows with the fragments a mesh's tiny triangles make).
+"""What a still, a dragged, a scripted and a spinning-scene frame cost under the default and
+each method, over a plain frame (:mod:`pvenvmap.tools.frame_kinds`), on ``pvenvmap demo``'s
+scene at 1024x768 with its mirror sphere and with a million-triangle mirror sphere in its place
+(the cost of a per-fragment search grows with the fragments a mesh's tiny triangles make).
 
     python benchmarks/still_frames.py [--rounds N]
 """

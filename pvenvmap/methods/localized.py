@@ -117,6 +117,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         # The reflection colours the main view reads, searched once per pixel.
         self.screen = ScreenCache(self.window)
         self.deferred = DeferredSearch(self.window)
+        self._rays_owner = object()  # marks the shared rays target's contents as this one's
         self.program = "search"  # which of PROGRAMS draws the reflector now
 
     @classmethod
@@ -274,9 +275,10 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         if not screen_cache.can_cache(self.actor):
             self._use("search")
             return
-        key = (screen_cache.view_key(self.renderer, self.actor), self.views_rendered)
+        view = screen_cache.view_key(self.renderer, self.actor)
+        key = (view, self.views_rendered)
         if self.screen.key != key:
-            self._search_screen()
+            self._search_screen(view)
             self.screen.key = key
         self._use("cached")
 
@@ -292,11 +294,30 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
             self._radius = radius
             self._set_search_floats()
 
-    def _search_screen(self) -> None:
-        """The reflector's rays drawn alone as the main camera sees them, then searched."""
-        self._use("rays")
+    def _search_screen(self, view: tuple) -> None:
+        """The reflector's rays drawn alone as the main camera sees them, then searched.
+
+        The rays are kept while ``view`` (:func:`~pvenvmap.render.screen_cache.view_key`),
+        the lookup's frame and the capture point hold, and no other reflector of the
+        window drew its own into the shared target since: a recapture alone (objects or
+        lights moved, the camera and the mirror still) only searches them again, without
+        drawing the reflector once more.
+        """
         rect = self._screen_rect()
-        self.screen.draw(self.actor, self.renderer, target=self.deferred.rays, rect=rect)
+        rays = self.deferred.rays
+        turned = self._view
+        key = (
+            self._rays_owner,
+            view,
+            rect,
+            None if turned is None else tuple(np.asarray(v, dtype=float).tobytes() for v in turned),
+            self._centre.tobytes(),
+            self._radius,
+        )
+        if rays.contents != key:
+            self._use("rays")
+            self.screen.draw(self.actor, self.renderer, target=rays, rect=rect)
+            rays.contents = key
         prop = self.actor.GetProperty()
         textures = {name: prop.GetTexture(name).GetTextureObject() for name in SAMPLERS}
         floats = dict(zip(FLOATS, self._search_floats(), strict=True))

@@ -130,6 +130,9 @@ class RenderTarget:
         self.fbo = vtk.vtkOpenGLFramebufferObject()
         self.fbo.SetContext(render_window)
         self.size = (0, 0)
+        self.contents = None
+        """What the target holds, as a key its writer sets after drawing into it (None:
+        undefined, as after each allocation), for users that share one target."""
         self.texture = vtk.vtkOpenGLTexture()
         self.texture.InterpolateOn()
         self.texture.RepeatOff()
@@ -160,6 +163,7 @@ class RenderTarget:
         finally:
             state.PopFramebufferBindings()
         self.size = (width, height)
+        self.contents = None
         filtering = vtk.vtkTextureObject.Nearest if self._floats else vtk.vtkTextureObject.Linear
         for index in range(self._colours):
             tobj = self.fbo.GetColorAttachmentAsTextureObject(index)
@@ -209,6 +213,7 @@ class RenderTarget:
         ):
             raise ValueError("only targets of the same size and formats can trade storage")
         self.fbo, other.fbo = other.fbo, self.fbo
+        self.contents, other.contents = other.contents, self.contents
         for target in (self, other):
             target.texture.SetTextureObject(target.fbo.GetColorAttachmentAsTextureObject(0))
             target.texture.Modified()
@@ -240,6 +245,7 @@ class RenderTarget:
             self.texture.ReleaseGraphicsResources(self._window)
             self.fbo.ReleaseGraphicsResources(self._window)
         self.size = (0, 0)
+        self.contents = None
 
 
 def clear_rect(render_window: vtkRenderWindow, rect) -> None:

@@ -7,7 +7,9 @@ the per-round ratios.  Frames:
 - ``still``: nothing changes (a window left open, a notebook re-rendering);
 - ``drag``: the camera turns 3 degrees a frame while the window's ``DesiredUpdateRate`` is
   15, as during a mouse drag (:mod:`pvenvmap.interaction`);
-- ``orbit``: the same turn at the still rate, as a script draws a movie.
+- ``orbit``: the same turn at the still rate, as a script draws a movie;
+- ``spin``: the camera still and the scene's torus turning 3 degrees a frame about its axis,
+  as a script draws a movie of the scene moving beside a still mirror.
 
 ``pvenvmap bench`` reports ``default_still_over_plain``, ``default_drag_over_plain`` and
 ``default_orbit_over_spheremap`` (the default beside the seed's method);
@@ -31,7 +33,9 @@ VARIANTS = {
     "cubemap": {"method": "cubemap"},
     "localized": {"method": "localized"},
 }
-FRAMES = ("still", "drag", "orbit")
+FRAMES = ("still", "drag", "orbit", "spin")
+SPINNER_CENTRE = (-3.0, -3.0, 0.0)
+"""Where :func:`~pvenvmap.tools.scenes.add_demo_scene` puts the torus that ``spin`` turns."""
 
 
 def _plotter(options, *, window, resolution: int):
@@ -57,6 +61,15 @@ def _plotter(options, *, window, resolution: int):
     return pl
 
 
+def _spinner(pl):
+    """The demo scene's torus, set to turn about its own axis."""
+    actor = next(
+        a for a in pl.renderer.actors.values() if np.allclose(a.center, SPINNER_CENTRE, atol=0.2)
+    )
+    actor.origin = SPINNER_CENTRE
+    return actor
+
+
 def measure(
     frame: str,
     *,
@@ -80,11 +93,14 @@ def measure(
     if frame == "drag":
         for pl in plotters.values():
             pl.render_window.SetDesiredUpdateRate(15.0)
+    spinners = {name: _spinner(pl) for name, pl in plotters.items()} if frame == "spin" else {}
     times = {name: [] for name in plotters}
     try:
         for _ in range(rounds):
             for name, pl in plotters.items():
-                if frame != "still":
+                if frame == "spin":
+                    spinners[name].rotate_z(3.0)
+                elif frame != "still":
                     pl.camera.azimuth += 3.0
                 times[name].append(frame_seconds(pl))
     finally:

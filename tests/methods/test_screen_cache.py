@@ -129,13 +129,16 @@ def test_what_one_colour_a_pixel_cannot_hold_is_searched_every_frame(mirror_kwar
 
 def test_any_change_searches_again_and_matches_a_fresh_plotter():
     pl, reflection, ball = _scene()
+    method = reflection.method
     pl.screenshot()
     pl.render()
     pl.render()
-    assert reflection.method.screen.draws == 1
+    assert method.deferred.searches == method.screen.draws == 1
     ball.position = (0.5, 0.0, 0.0)  # the scene changes: a recapture, and a search
     pl.render()
-    assert reflection.method.screen.draws == 2
+    assert method.deferred.searches == 2
+    # the camera and the mirror held: the rays drawn for the last search are searched again
+    assert method.screen.draws == 1
     moved = pl.screenshot().astype(int)
     fresh, _, fresh_ball = _scene()
     fresh_ball.position = (0.5, 0.0, 0.0)
@@ -145,7 +148,7 @@ def test_any_change_searches_again_and_matches_a_fresh_plotter():
     captures = reflection.captures
     pl.camera.azimuth = 10.0  # the camera turns: no recapture, but the search runs again
     pl.render()
-    assert reflection.method.screen.draws == 3
+    assert (method.deferred.searches, method.screen.draws) == (3, 2)
     assert reflection.captures == captures + 1  # the camera's lights turned too
     pl.close()
 
