@@ -517,8 +517,13 @@ class DynamicReflection:
     def before_main_view(self, *, still: bool) -> None:
         """The last step before the main view draws (``still``: no reflection of the
         renderer captured anything this frame): the method may reuse what it drew last."""
-        self.culling.arm(self.checks)
+        # A first frame's polygon mapper is made by the method's own first draw where it
+        # has one before the main view (localized's rays, single-sampled: culling changes
+        # none of their pixels), and made on purpose only where it has none (3.5 ms).
+        self.culling.arm(self.checks, prime=False)
         self.method.main_view(still=still, interactive=self._interactive)
+        if self.culling.pending:
+            self.culling.arm(self.checks)
 
     def _before_view(self, eye_to_world: np.ndarray, eye_position: np.ndarray) -> None:
         for other in self._others:

@@ -85,15 +85,22 @@ class FaceCulling:
         self._tags: tuple[int, int] = (0, 0)
         self._enabled = False
         self._state = None
+        self.pending = False  # arm() left a mapper not made yet to the frame's first draw
         # the observers hold a weak reference: they must not keep this alive
         self._end_tag = renderer.AddObserver(
             "EndEvent", functools.partial(_forward, weakref.ref(self), "disarm")
         )
 
-    def arm(self, checks: SceneChecks) -> None:
+    def arm(self, checks: SceneChecks, *, prime: bool = True) -> None:
         """Decide, for the frame about to be drawn, which faces to cull (``checks``: the
-        reflector's last shape check), and cull them in its draws until it ends."""
+        reflector's last shape check), and cull them in its draws until it ends.
+
+        A ``vtkDataSetMapper`` makes the polygon mapper it draws with at its first draw;
+        without ``prime`` one not made yet is left to that draw, and :attr:`pending` says
+        so (arm again after it), else it is made now (:meth:`_made_drawing_mapper`).
+        """
         self.face = None
+        self.pending = False
         # What the decision reads, by modification time: a frame where none of it changed
         # (an idle one) reuses it (deciding costs about 0.4 ms a reflector)
         key = self._decision_key(checks)
@@ -102,7 +109,11 @@ class FaceCulling:
         face = self._decided
         if face is None:
             return
-        mapper = drawing_mapper(self.actor) or self._made_drawing_mapper()
+        mapper = drawing_mapper(self.actor)
+        if mapper is None and not prime:
+            self.pending = True
+            return
+        mapper = mapper or self._made_drawing_mapper()
         if mapper is None:
             return
         if mapper is not self._mapper:

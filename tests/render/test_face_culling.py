@@ -182,9 +182,10 @@ def test_a_deformation_that_turns_it_inside_out_is_followed(make_plotter, monkey
 @pytest.mark.parametrize("method", ["auto", "spheremap"])
 def test_the_first_frame_culls_as_later_frames_do(make_plotter, method):
     """A vtkDataSetMapper makes its polygon mapper at its first render: the culling makes
-    it before the reflector's first draw, so the first frame is the later frames' picture
-    (a back face that wins a silhouette pixel's depth test by rounding is not drawn in
-    either)."""
+    it before the reflector's first draw in the main view (``spheremap``), or leaves it to
+    the rays drawn before it (``auto``: localized), so the first frame is the later frames'
+    picture (a back face that wins a silhouette pixel's depth test by rounding is not drawn
+    in either)."""
     pl = make_plotter(window_size=(160, 120))
     pl.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
     actor = pl.add_mesh(_sphere(), dynamic_reflection={"method": method}, smooth_shading=True)
