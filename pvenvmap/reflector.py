@@ -110,7 +110,7 @@ class DynamicReflection:
         # again whenever its shape changes; "auto" needs its answer first.
         self.checks.check_shape_if_changed(data, warn=False)
         props = self._scene_props()
-        self._props_state = _props_state(props)  # the frame's, shared by every key that needs it
+        self._props_state = actor_data.redraw_keys(props)  # the frame's, shared by every key
         method_class = methods.get(self._choose(data, props))
         method_class.check(actor, data, options)
         self.method: Method = self._install(method_class, data)
@@ -362,7 +362,7 @@ class DynamicReflection:
             return
         self._check_points(data)
         props = self._scene_props()
-        self._props_state = _props_state(props, prop_keys)
+        self._props_state = actor_data.redraw_keys(props, prop_keys)
         self._switch_method_if_chosen(data, props)
         self.method.update_shading(data)  # again: a method just switched to; a failure stops
         face_size = self.next_face_size()
@@ -432,8 +432,13 @@ class DynamicReflection:
             self._pending_views = []
         job = self._job(props, lights, face_size)
         # The depths of a map whose views were captured over several frames are one
-        # scene's only if every one of them saw the same geometry.
-        geometry = (self._drawn_key, np.asarray(self._pending_frame, dtype=float).tobytes())
+        # scene's only if every one of them saw the same geometry (colours aside).
+        geometry = (
+            actor_data.depth_keys(props),
+            tuple(p.__this__ for p in self._drawn[0]),  # a prop or its proxy
+            self._drawn_key[1:],
+            np.asarray(self._pending_frame, dtype=float).tobytes(),
+        )
         if len(views) + len(self._pending_views) == self.method.views:
             self._capture_geometry = geometry  # the first views of this map
         elif geometry != self._capture_geometry:
@@ -517,9 +522,7 @@ class DynamicReflection:
     def before_main_view(self, *, still: bool) -> None:
         """The last step before the main view draws (``still``: no reflection of the
         renderer captured anything this frame): the method may reuse what it drew last."""
-        # A first frame's polygon mapper is made by the method's own first draw where it
-        # has one before the main view (localized's rays, single-sampled: culling changes
-        # none of their pixels), and made on purpose only where it has none (3.5 ms).
+        # a first frame's polygon mapper made by localized's rays, if drawn (3.5 ms less)
         self.culling.arm(self.checks, prime=False)
         self.method.main_view(still=still, interactive=self._interactive)
         if self.culling.pending:
@@ -554,23 +557,6 @@ class DynamicReflection:
         self.method.release()
         self.proxies.clear()
         self.backdrop.release(self.window)
-
-
-def _props_state(props: Sequence[vtkProp3D], shared: dict | None = None) -> tuple:
-    """What of each prop a capture shows, as a key (``actor_data.redraw_key``).
-
-    ``shared``: keys already made this frame, by prop address, to reuse and add to.
-    """
-    if shared is None:
-        return tuple(actor_data.redraw_key(p) for p in props)
-    out = []
-    for prop in props:
-        address = prop.__this__
-        key = shared.get(address)
-        if key is None:
-            key = shared[address] = actor_data.redraw_key(prop)
-        out.append(key)
-    return tuple(out)
 
 
 def check_reflector(actor: Any):

@@ -47,7 +47,7 @@ from .base import CaptureJob
 from .cubemap import CubeMapMethod, cube_lookup_glsl
 from .localized_behind import LayersBehindNearObjects
 from .localized_deferred import FLOATS, GBUFFER_IMPL, SAMPLERS, DeferredSearch
-from .localized_glsl import BACK_NONE, BACK_OBJECTS, LOCALIZED_IMPL, SEARCH_GLSL
+from .localized_glsl import BACK_NONE, BACK_OBJECTS, HIT_GLSL, LOCALIZED_IMPL, SEARCH_GLSL
 from .registry import register
 
 if TYPE_CHECKING:
@@ -79,9 +79,10 @@ _WRITE_NORMALS = """
   gl_FragData[0] = vec4(0.5 + 0.5 * pvenvmapN, 1.0);
 """
 _READ_CACHE = """
-  vec4 pvenvmapCachedColour = pvenvmapCached(pvenvmapScreen);
-  vec3 pvenvmapEnvColour = pvenvmapCachedColour.a > 0.5 ? pvenvmapCachedColour.rgb
-      : texture(pvenvmapTexture, pvenvmapCubeMap(pvenvmapR)).rgb;
+  vec2 pvenvmapHit = pvenvmapCached(pvenvmapScreen);
+  vec3 pvenvmapEnvColour = pvenvmapHit.x < 0.25
+      ? texture(pvenvmapTexture, pvenvmapCubeMap(pvenvmapR)).rgb
+      : pvenvmapHitColour(pvenvmapHit, pvenvmapTexture, pvenvmapBackTexture);
 """
 
 
@@ -157,7 +158,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
             ]
         if program in PROGRAMS[1:]:
             read = _READ_CACHE if program == "cached" else _CUBE_LOOKUP
-            extra = screen_cache.READ_GLSL if program == "cached" else ""
+            extra = screen_cache.READ_GLSL + HIT_GLSL if program == "cached" else ""
             return [
                 (
                     "fragment",
@@ -259,10 +260,10 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
     def main_view(self, *, still: bool, interactive: bool) -> None:
         """Before the main view draws.  While an interaction is under way, the plain
         cube-map lookup of the last map; otherwise each pixel's ray searched once into
-        the screen cache, whenever the camera, the reflector or the map changed, and the
-        cached colours read by the main view; a reflector that one colour per pixel
-        cannot hold (:func:`~pvenvmap.render.screen_cache.can_cache`) searches in the
-        main view itself."""
+        the screen cache, whenever the camera, the reflector or the map's geometry
+        changed, and the colours at the cached hits fetched by the main view; a reflector
+        that one hit per pixel cannot hold (:func:`~pvenvmap.render.screen_cache.can_cache`)
+        searches in the main view itself."""
         if interactive:
             self._use("quick")
             return
@@ -276,11 +277,34 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
             self._use("search")
             return
         view = screen_cache.view_key(self.renderer, self.actor)
-        key = (view, self.views_rendered)
+        key = (view, self._search_inputs())
         if self.screen.key != key:
             self._search_screen(view)
             self.screen.key = key
         self._use("cached")
+
+    def _search_inputs(self) -> tuple:
+        """What the hits depend on besides the view: the lookup's frame, the capture point,
+        the search's floats and the geometry of each layer searched, not the map's colours,
+        which the main view fetches at the hits (a recapture for the lights or for colours
+        alone searches nothing)."""
+        self_layer, back_layer = self._layers
+        geometry = [self._distance_key, self._self_key if self_layer else ()]
+        if back_layer != BACK_NONE:
+            # a layer with nothing to draw is left out of the keys: it holds nothing
+            geometry += [self._layer_keys.get(name, ((), ()))[1] for name in ("back", "shell")]
+        turned = self._view
+        inputs = (
+            self._layers,
+            tuple(geometry),
+            self._search_floats(),
+            None if turned is None else tuple(np.asarray(v, dtype=float).tobytes() for v in turned),
+            self._centre.tobytes(),
+        )
+        if any(part is None for part in geometry):
+            # captured without a geometry key (over several frames): every capture counts
+            inputs = (*inputs, self.views_rendered)
+        return inputs
 
     def _current_radius(self) -> float:
         bounds = np.asarray(self.actor.GetBounds(), dtype=float)

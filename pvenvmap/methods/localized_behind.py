@@ -59,7 +59,8 @@ class LayersBehindNearObjects:
         self._far_sides: dict[int, tuple] = {}
         self._back_proxies = ProxyCache()  # the background drawn at its own, coarser detail
         self._distances: dict[int, tuple] = {}  # id(prop) -> (prop, change key, distance)
-        self._layer_keys: dict[str, tuple] = {}  # "back"/"shell" -> (key, far plane)
+        # "back"/"shell" -> (what it shows, what its depths show, far plane), as keys
+        self._layer_keys: dict[str, tuple] = {}
 
     def _capture_background(self, job: CaptureJob) -> None:
         """What the objects near the reflector hide: the background and shell layers.
@@ -124,15 +125,15 @@ class LayersBehindNearObjects:
             # What the layer's depths depend on: the scene's geometry (the job's key)
             # and which props it draws, at its size.  Colours no light changes (a
             # skybox, unlit props) are kept as the depths are, keyed by what they show.
-            key = None
+            key = depth = None
             kept_whole = depths_only or _unlit(props)
             if job.geometry_key is not None:
-                key = (job.geometry_key, tuple(p.__this__ for p in props), size, scale)
+                key = depth = (job.geometry_key, tuple(p.__this__ for p in props), size, scale)
                 if not depths_only:
-                    key = (*key, tuple(job.background), tuple(redraw_key(p) for p in props))
+                    key = (*depth, tuple(job.background), tuple(redraw_key(p) for p in props))
             kept = self._layer_keys.get(name)
             if kept_whole and key is not None and kept is not None and kept[0] == key:
-                fars.append(kept[1])  # the same picture: nothing to draw
+                fars.append(kept[2])  # the same picture: nothing to draw
                 continue
             drawn.add(name)
             clip = clipping_range(job.centroid, [p.GetBounds() for p in props], scale=scale)
@@ -148,9 +149,9 @@ class LayersBehindNearObjects:
                 before_face=before_face,
                 environment=job.environment,
             )
-            if key is None or kept is None or kept[0] != key:
-                distance.run(capture.atlas, *clip)
-                self._layer_keys[name] = (key, float(clip[1]))
+            if depth is None or kept is None or kept[1] != depth:
+                distance.run(capture.atlas, *clip)  # new colours alone keep the depths
+            self._layer_keys[name] = (key, depth, float(clip[1]))
             fars.append(float(clip[1]))
         self._back_far, self._shell_far = fars
         if "back" in drawn:

@@ -8,7 +8,10 @@ alone with a program that only writes each pixel's ray (its start, lifted off th
 surface, and its reflected direction, in the map's frame, :data:`GBUFFER_IMPL`) into two
 float textures; one quad then searches each covered pixel once
 (:class:`DeferredSearch`), into the screen cache that the main view reads its
-reflection colours from (:mod:`pvenvmap.render.screen_cache`).
+reflections from (:mod:`pvenvmap.render.screen_cache`).  What the quad writes is where
+each ray's colour is fetched (the layer and the point in it), not the colour: the main
+view fetches it, so a map recaptured for its colours alone (lights or colours changed, no
+geometry) shows its new colours without a search.
 
 The quad runs the same GLSL (:data:`~pvenvmap.methods.localized_glsl.SEARCH_GLSL`) on
 the same 32-bit inputs the fragment would have computed, so a pixel's colour is the
@@ -58,7 +61,8 @@ FLOATS = (
 
 
 def search_fragment_shader(*, self_layer: bool, back_layer: int) -> str:
-    """The quad's fragment program: each covered pixel's ray searched once."""
+    """The quad's fragment program: each covered pixel's ray searched once, and where it
+    met what it shows recorded (:data:`~pvenvmap.methods.localized_glsl.HIT_GLSL`)."""
     declarations = "".join(f"uniform sampler2D {name};\n" for name in SAMPLERS)
     declarations += "".join(f"uniform float {name};\n" for name in FLOATS)
     arguments = ", ".join(SAMPLERS)
@@ -71,6 +75,7 @@ uniform sampler2D pvenvmapRayDirections;
 {declarations}
 #define PVENVMAP_SELF_LAYER {int(self_layer)}
 #define PVENVMAP_BACK_LAYER {int(back_layer)}
+#define PVENVMAP_RECORD_HITS 1
 {cube_lookup_glsl()}
 {DECODE_GLSL}
 {SEARCH_GLSL}
@@ -85,7 +90,8 @@ void main()
   // masked, for a block whose pixels return (docs/performance.md, "Measured choices").
   if (origin.a < 0.5) discard;  // no reflector here
   vec3 r = texelFetch(pvenvmapRayDirections, pixel, 0).xyz;
-  gl_FragData[0] = vec4(pvenvmapLocalized({arguments}, origin.xyz, r), 1.0);
+  pvenvmapLocalized({arguments}, origin.xyz, r);
+  gl_FragData[0] = vec4(pvenvmapHitRecord, 0.0, 1.0);
 }}
 """
 
@@ -137,8 +143,9 @@ class DeferredSearch:
         back_layer: int,
     ) -> None:
         """Search the pixels of ``rect`` (``(x0, y0, width, height)``) that :attr:`rays`
-        holds into ``destination`` (the same size): each one's colour with alpha 1, or
-        alpha 0 where no ray is.  Pixels outside ``rect`` keep what they held.
+        holds into ``destination`` (an RG32F target of the same size): each one's hit
+        (:data:`~pvenvmap.methods.localized_glsl.HIT_GLSL`), 0 where no ray is.  Pixels
+        outside ``rect`` keep what they held.
 
         ``textures`` maps each of :data:`SAMPLERS` to a ``vtkTextureObject``, ``floats``
         each of :data:`FLOATS` to its value.  On a software rasterizer a block of pixels

@@ -48,7 +48,33 @@ of several percent too: 0.04 called those hidden (near 24.1 dB); 0.10 to 0.14 gi
 
 # The samplers are parameters: VTK declares them after //VTK::Light::Dec.
 SEARCH_GLSL = f"""
-vec3 pvenvmapSharp(sampler2D colours, vec2 uv)
+// Every colour the search returns is one bilinear fetch of a layer at a point (or black).
+// The quad that searches once per pixel records which layer and where (its hit: see
+// HIT_GLSL) instead, so that a map recaptured for its colours alone is read again at the
+// same points without searching; the surface's own program fetches at once.
+#ifdef PVENVMAP_RECORD_HITS
+vec2 pvenvmapHitRecord = vec2(0.0);
+vec3 pvenvmapFetch(sampler2D colours, int layer, vec2 uv)
+{{
+  pvenvmapHitRecord = vec2(1.0 + 2.0 * float(layer) + uv.x, uv.y);
+  return vec3(0.0);
+}}
+vec3 pvenvmapBlack()
+{{
+  pvenvmapHitRecord = vec2(0.5, 0.0);
+  return vec3(0.0);
+}}
+#else
+vec3 pvenvmapFetch(sampler2D colours, int layer, vec2 uv)
+{{
+  return texture(colours, uv).rgb;
+}}
+vec3 pvenvmapBlack()
+{{
+  return vec3(0.0);
+}}
+#endif
+vec3 pvenvmapSharp(sampler2D colours, int layer, vec2 uv)
 {{
   // Bilinear filtering over a fraction of a texel only: a hit's colour is the surface's, and
   // a full texel of blur at every edge of the scene is more than the true mirror shows.
@@ -56,7 +82,7 @@ vec3 pvenvmapSharp(sampler2D colours, vec2 uv)
   vec2 p = uv * size - 0.5;
   vec2 cell = floor(p);
   vec2 f = clamp((p - cell - 0.5) * {SHARPNESS} + 0.5, 0.0, 1.0);
-  return texture(colours, (cell + f + 0.5) / size).rgb;
+  return pvenvmapFetch(colours, layer, (cell + f + 0.5) / size);
 }}
 float pvenvmapGap(sampler2D distances, float far, vec3 x, out vec2 uv)
 {{
@@ -117,7 +143,7 @@ bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D bac
       return false;  // inside a near object: its hidden side
     }}
   }}
-  colour = texture(backColours, pvenvmapCubeMap(r)).rgb;
+  colour = pvenvmapFetch(backColours, 1, pvenvmapCubeMap(r));
   return true;
 #else
   float previousT = 0.0;
@@ -145,7 +171,7 @@ bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D bac
                                 previousGap, gap, gapMid, beyond);
       vec3 hit = origin + at * r;
       if (abs(gapMid) > {HIT_TOLERANCE} * length(hit)) return false;
-      colour = pvenvmapSharp(backColours, pvenvmapCubeMap(hit));
+      colour = pvenvmapSharp(backColours, 1, pvenvmapCubeMap(hit));
       return true;
     }}
     previousT = t;
@@ -153,7 +179,7 @@ bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D bac
   }}
   // Beyond the near object and past all the background layer holds: what the ray meets
   // is the background itself, in its own direction.
-  colour = texture(backColours, pvenvmapCubeMap(r)).rgb;
+  colour = pvenvmapFetch(backColours, 1, pvenvmapCubeMap(r));
   return true;
 #endif
 }}
@@ -273,7 +299,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
       hitNormal = normalize(texture(selfColours, pvenvmapCubeMap(hit)).rgb * 2.0 - 1.0);
       return vec3(0.0);
     }}
-    return texture(colours, pvenvmapCubeMap(r)).rgb;
+    return pvenvmapFetch(colours, 0, pvenvmapCubeMap(r));
   }}
 #endif
   if (crossed == 1)
@@ -284,7 +310,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
     vec3 hit = origin + at * r;
     if (abs(gapMid) <= {HIT_TOLERANCE} * length(hit))
     {{
-      return pvenvmapSharp(colours, pvenvmapCubeMap(hit));
+      return pvenvmapSharp(colours, 0, pvenvmapCubeMap(hit));
     }}
     // A depth discontinuity: the ray passed behind a surface the capture
     // point sees, and what it hits is hidden from there.  The caller looks
@@ -292,9 +318,9 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
     // side most likely belongs to the occluder: its colour is returned.
     hidden = true;
     hitPoint = hit;
-    return texture(colours, pvenvmapCubeMap(origin + beyond * r)).rgb;
+    return pvenvmapFetch(colours, 0, pvenvmapCubeMap(origin + beyond * r));
   }}
-  return texture(colours, pvenvmapCubeMap(r)).rgb;
+  return pvenvmapFetch(colours, 0, pvenvmapCubeMap(r));
 }}
 vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfColours,
                        sampler2D selfDistances, sampler2D backColours, sampler2D backDistances,
@@ -315,7 +341,7 @@ vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfCol
     r = reflect(r, n);
     origin = hit + pvenvmapBias * sign(dot(r, n)) * n;
   }}
-  if (selfHit) return vec3(0.0);  // out of bounces, as a chain of mirrors fades
+  if (selfHit) return pvenvmapBlack();  // out of bounces, as a chain of mirrors fades
 #else
   colour = pvenvmapTrace(colours, distances, selfColours, selfDistances, origin, r,
                          selfHit, hidden, hit, n);
@@ -332,6 +358,19 @@ vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfCol
   return colour;
 }}
 """
+
+HIT_GLSL = """
+vec3 pvenvmapHitColour(vec2 hit, sampler2D colours, sampler2D backColours)
+{
+  // A hit the search recorded (pvenvmapFetch): 0 where no ray was (not for this), 0.5
+  // black, else 1 + 2 * layer + u, and v: the one fetch the search's colour was.
+  if (hit.x < 0.75) return vec3(0.0);
+  if (hit.x < 2.5) return texture(colours, vec2(hit.x - 1.0, hit.y)).rgb;
+  return texture(backColours, vec2(hit.x - 3.0, hit.y)).rgb;
+}
+"""
+"""GLSL: the colour of a recorded hit, where the search had a ray (the samplers are
+parameters: VTK declares the property's textures after ``//VTK::Light::Dec``)."""
 
 # The start is lifted off the surface on the viewer's side: a mesh whose
 # normals disagree with its winding (some isosurfaces) would otherwise start

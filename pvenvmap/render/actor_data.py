@@ -9,6 +9,8 @@ import pyvista as pv
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 if TYPE_CHECKING:
+    from collections.abc import Sequence
+
     from numpy.typing import ArrayLike
     from vtkmodules.vtkCommonDataModel import vtkDataSet
     from vtkmodules.vtkCommonMath import vtkMatrix4x4
@@ -311,18 +313,35 @@ def _current_input(prop: vtkProp3D):
     return mapper.GetInputDataObject(0, 0) if mapper is not None else None
 
 
+def geometry_stamp(data) -> tuple | int | None:
+    """What of a data set its shape is, as a key: for polygon data its points, point
+    normals, ghost markings and cells (each object and its time: a cell array's own time
+    does not follow its arrays'), not its other point and cell data (colours); for other
+    kinds its whole MTime."""
+    if data is None:
+        return None
+    if not data.IsA("vtkPolyData"):
+        return data.GetMTime()
+    parts = [
+        data.GetPoints(),
+        data.GetPointData().GetNormals(),
+        data.GetPointData().GetArray("vtkGhostType"),
+        data.GetCellData().GetArray("vtkGhostType"),
+    ]
+    for cells in (data.GetVerts(), data.GetLines(), data.GetPolys(), data.GetStrips()):
+        parts += [cells, cells.GetOffsetsArray(), cells.GetConnectivityArray()]
+    return tuple((_address(p), p.GetMTime()) if p is not None else None for p in parts)
+
+
 def change_key(prop: vtkProp3D) -> tuple:
-    """What caches of a prop's world-space geometry key on: its matrix and its data's MTime.
+    """What caches of a prop's world-space geometry key on: its matrix and its data's
+    shape (:func:`geometry_stamp`: for polygon data, not its colours' arrays).
 
     Not the prop's own MTime: VTK's render passes touch it (``SetPropertyKeys``) when a
     translucent prop first joins a frame, which changes nothing it shows.
     """
     data = _current_input(prop)
-    return (
-        tuple(prop.GetMatrix().GetData()),
-        _address(data),
-        data.GetMTime() if data is not None else None,
-    )
+    return (tuple(prop.GetMatrix().GetData()), _address(data), geometry_stamp(data))
 
 
 def redraw_key(prop: vtkProp3D) -> tuple:
@@ -371,6 +390,86 @@ def redraw_key(prop: vtkProp3D) -> tuple:
         tuple(prop.GetMatrix().GetData()),
         tuple((_address(part), part.GetMTime()) if part is not None else None for part in parts),
     )
+
+
+def redraw_keys(props: Sequence[vtkProp3D], shared: dict | None = None) -> tuple:
+    """:func:`redraw_key` of each of ``props``; ``shared``: keys already made this frame, by
+    prop address, to reuse and add to."""
+    if shared is None:
+        return tuple(redraw_key(p) for p in props)
+    out = []
+    for prop in props:
+        address = prop.__this__
+        key = shared.get(address)
+        if key is None:
+            key = shared[address] = redraw_key(prop)
+        out.append(key)
+    return tuple(out)
+
+
+def depth_key(prop: vtkProp3D) -> tuple:
+    """What of a prop a capture's depths show, as a key: :func:`redraw_key` less what
+    colours it alone (its colour, lighting and scalars' colours).
+
+    For an actor drawn by a polygon mapper whose data is a ``vtkPolyData``: which prop, its
+    visibility and placement, what its property draws of it (representation, point and line
+    sizes, spheres and tubes, edges, culling, whether it is opaque), its texture, shader
+    property, mapper, clipping planes, and its data's shape (:func:`geometry_stamp`).  Other
+    props, and the data of other kinds, key as they redraw (colours included).
+    """
+    mapper = prop.GetMapper() if prop.IsA("vtkActor") else None
+    polygons = mapper is not None and (
+        mapper.IsA("vtkDataSetMapper")
+        or (mapper.IsA("vtkPolyDataMapper") and not mapper.IsA("vtkCompositePolyDataMapper"))
+    )
+    data = _current_input(prop) if polygons else None
+    if data is None or not data.IsA("vtkPolyData") or prop.IsA("vtkAssembly"):
+        return redraw_key(prop)
+    prop.GetRedrawMTime()  # brings the mapper's input up to date, as redraw_key does
+    data = _current_input(prop)
+    if data is None or not data.IsA("vtkPolyData"):
+        return redraw_key(prop)
+    p = prop.GetProperty()
+    table = mapper.GetLookupTable()
+    planes = mapper.GetClippingPlanes()
+    texture = prop.GetTexture()
+    shaders = prop.GetShaderProperty()
+    return (
+        _address(prop),
+        prop.GetVisibility(),
+        prop.GetForceOpaque(),
+        prop.GetForceTranslucent(),
+        tuple(prop.GetMatrix().GetData()),
+        (
+            p.GetRepresentation(),
+            p.GetPointSize(),
+            p.GetLineWidth(),
+            p.GetRenderPointsAsSpheres(),
+            p.GetRenderLinesAsTubes(),
+            p.GetEdgeVisibility(),
+            p.GetBackfaceCulling(),
+            p.GetFrontfaceCulling(),
+            p.GetOpacity() >= 1.0,  # a translucent prop leaves no depth
+        ),
+        # a table with translucent colours makes the prop translucent
+        None if table is None or not mapper.GetScalarVisibility() else table.IsOpaque(),
+        (_address(texture), texture.GetMTime()) if texture is not None else None,
+        (_address(shaders), shaders.GetMTime()) if shaders is not None else None,
+        _address(mapper),
+        None
+        if planes is None
+        else tuple(
+            (_address(planes.GetItemAsObject(i)), planes.GetItemAsObject(i).GetMTime())
+            for i in range(planes.GetNumberOfItems())
+        ),
+        _address(data),
+        geometry_stamp(data),
+    )
+
+
+def depth_keys(props: Sequence[vtkProp3D]) -> tuple:
+    """:func:`depth_key` of each of ``props``."""
+    return tuple(depth_key(p) for p in props)
 
 
 def _skybox_key(skybox) -> tuple:

@@ -94,7 +94,7 @@ def gl_errors(render_window: vtkRenderWindow) -> list[int]:
 
 
 class RenderTarget:
-    """A framebuffer with RGBA8 (or RGBA32F) colour textures and a depth buffer.
+    """A framebuffer with RGBA8 (or RGBA32F, or RG32F) colour textures and a depth buffer.
 
     The depth buffer has 32 bits, as the window's own framebuffer has: VTK's translucent
     pass copies the opaque depth with a blit into a texture it sizes from the bound
@@ -113,6 +113,8 @@ class RenderTarget:
     floats : bool, default: False
         32-bit float channels (positions and directions), nearest-filtered, in place of
         8-bit colours.
+    pairs : bool, default: False
+        With ``floats``: one RG32F texture (two floats a texel), no depth.
     """
 
     def __init__(
@@ -122,11 +124,15 @@ class RenderTarget:
         depth: bool = True,
         colours: int = 1,
         floats: bool = False,
+        pairs: bool = False,
     ) -> None:
+        if pairs and (not floats or depth or colours != 1):
+            raise ValueError("pairs=True is one float colour texture without depth")
         self._window = render_window
         self._depth = depth
         self._colours = int(colours)
         self._floats = bool(floats)
+        self._pairs = bool(pairs)
         self.fbo = vtk.vtkOpenGLFramebufferObject()
         self.fbo.SetContext(render_window)
         self.size = (0, 0)
@@ -146,7 +152,15 @@ class RenderTarget:
         state = self._window.GetState()
         state.PushFramebufferBindings()
         try:
-            if self.size == (0, 0):
+            if self.size == (0, 0) and self._pairs:
+                # PopulateFramebuffer makes RGBA textures only
+                texture = vtk.vtkTextureObject()
+                texture.SetContext(self._window)
+                texture.Create2D(width, height, 2, vtk.VTK_FLOAT, False)
+                self.fbo.Bind()
+                self.fbo.AddColorAttachment(0, texture)
+                self.fbo.ActivateDrawBuffer(0)
+            elif self.size == (0, 0):
                 self.fbo.PopulateFramebuffer(
                     width,
                     height,
@@ -205,11 +219,12 @@ class RenderTarget:
         """Trade storage with ``other`` (the same size and formats): what this one held,
         ``other`` holds, and the reverse; each keeps its ``texture``, which now shows the
         other's colours.  A finished capture becomes the map shown without a copy."""
-        if (self.size, self._depth, self._colours, self._floats) != (
+        if (self.size, self._depth, self._colours, self._floats, self._pairs) != (
             other.size,
             other._depth,
             other._colours,
             other._floats,
+            other._pairs,
         ):
             raise ValueError("only targets of the same size and formats can trade storage")
         self.fbo, other.fbo = other.fbo, self.fbo

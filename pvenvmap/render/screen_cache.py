@@ -1,20 +1,22 @@
-"""One reflector's reflection colours per window pixel, which the main view reads.
+"""Where one reflector's reflections come from, per window pixel, which the main view reads.
 
 A distance-corrected lookup (``method="localized"``) searches along each ray, and on a
 software rasterizer that search is most of a frame's cost.  :class:`ScreenCache` holds a
-window-sized texture of the reflector's bare reflection colours (alpha 1 where it covers a
-pixel centre), filled by the search once per pixel
-(:mod:`pvenvmap.methods.localized_deferred`) whenever the camera, the map or the
-reflector changed; the main view draws the reflector with a program that reads its own
-pixel back (:data:`READ_GLSL`), which costs about what a plain surface costs, and frames
-where nothing changed search nothing.
+window-sized RG32F texture of each pixel's hit: which layer of the map the search's colour
+is fetched from and where (:data:`~pvenvmap.methods.localized_glsl.HIT_GLSL`; 0 where the
+reflector covers no pixel centre), filled by the search once per pixel
+(:mod:`pvenvmap.methods.localized_deferred`) whenever the camera, the reflector or the
+map's geometry changed; the main view draws the reflector with a program that reads its
+own pixel's hit back (:data:`READ_GLSL`) and fetches its colour from the map, which costs
+about what a plain surface costs: frames where nothing changed search nothing, and nor do
+frames where only the map's colours did.
 
 The reflector is drawn alone into the cache's renderer with the main camera at the main
 renderer's viewport, so that a texel is the pixel ``gl_FragCoord`` names in the main pass,
 and the fragments of both passes interpolate the same values at the same pixel centres:
-where the cache holds a colour it is the colour the search would give there.  A silhouette
-pixel the main view's multisampling covers but whose centre the cache missed takes a
-covered neighbour's colour.
+where the cache holds a hit its colour is the colour the search would give there.  A
+silhouette pixel the main view's multisampling covers but whose centre the cache missed takes
+a covered neighbour's hit.
 """
 
 from __future__ import annotations
@@ -34,22 +36,22 @@ TEXTURE_NAME = "pvenvmapScreen"
 READ_GLSL = """
 const ivec2 pvenvmapAround[8] = ivec2[8](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1),
                                          ivec2(-1, -1), ivec2(1, -1), ivec2(-1, 1), ivec2(1, 1));
-vec4 pvenvmapCached(sampler2D screen)
+vec2 pvenvmapCached(sampler2D screen)
 {
-  // this pixel's colour from the cache; a silhouette pixel whose centre the cache's
+  // this pixel's hit from the cache; a silhouette pixel whose centre the cache's
   // single sample missed takes a covered neighbour's
   ivec2 size = textureSize(screen, 0);
   ivec2 p = clamp(ivec2(gl_FragCoord.xy), ivec2(0), size - 1);
-  vec4 c = texelFetch(screen, p, 0);
-  for (int k = 0; k < 8 && c.a < 0.5; ++k)
+  vec2 c = texelFetch(screen, p, 0).rg;
+  for (int k = 0; k < 8 && c.x < 0.25; ++k)
   {
-    c = texelFetch(screen, clamp(p + pvenvmapAround[k], ivec2(0), size - 1), 0);
+    c = texelFetch(screen, clamp(p + pvenvmapAround[k], ivec2(0), size - 1), 0).rg;
   }
   return c;
 }
 """
-"""GLSL: ``pvenvmapCached(sampler2D)``, the cached colour of this fragment's pixel (alpha 0:
-none).  The sampler is a parameter: VTK declares the property's textures after the
+"""GLSL: ``pvenvmapCached(sampler2D)``, the cached hit of this fragment's pixel (x under
+0.25: none).  The sampler is a parameter: VTK declares the property's textures after the
 ``//VTK::Light::Dec`` tag this is placed at."""
 
 
@@ -91,7 +93,7 @@ def can_cache(actor: vtkActor) -> bool:
 
 
 class ScreenCache:
-    """A window-sized texture of one reflector's reflection colours.
+    """A window-sized texture of where one reflector's reflections come from.
 
     Parameters
     ----------
@@ -107,8 +109,8 @@ class ScreenCache:
         self.renderer.AutomaticLightCreationOff()
         self.renderer.SetUseDepthPeeling(False)
         # written by the search's quad, which tests no depth
-        self.target = RenderTarget(render_window, depth=False)
-        self.key = None  # what the colours it holds were drawn for (the caller's key)
+        self.target = RenderTarget(render_window, depth=False, floats=True, pairs=True)
+        self.key = None  # what the hits it holds were searched for (the caller's key)
         self.draws = 0
 
     @property

@@ -9,7 +9,9 @@ the per-round ratios.  Frames:
   15, as during a mouse drag (:mod:`pvenvmap.interaction`);
 - ``orbit``: the same turn at the still rate, as a script draws a movie;
 - ``spin``: the camera still and the scene's torus turning 3 degrees a frame about its axis,
-  as a script draws a movie of the scene moving beside a still mirror.
+  as a script draws a movie of the scene moving beside a still mirror;
+- ``recolour``: the camera still and the floor's checker scalars inverted every frame, as a
+  script draws a scalar field changing beside a still mirror.
 
 ``pvenvmap bench`` reports ``default_still_over_plain``, ``default_drag_over_plain`` and
 ``default_orbit_over_spheremap`` (the default beside the seed's method);
@@ -33,7 +35,7 @@ VARIANTS = {
     "cubemap": {"method": "cubemap"},
     "localized": {"method": "localized"},
 }
-FRAMES = ("still", "drag", "orbit", "spin")
+FRAMES = ("still", "drag", "orbit", "spin", "recolour")
 SPINNER_CENTRE = (-3.0, -3.0, 0.0)
 """Where :func:`~pvenvmap.tools.scenes.add_demo_scene` puts the torus that ``spin`` turns."""
 
@@ -70,6 +72,15 @@ def _spinner(pl):
     return actor
 
 
+def _checker(pl):
+    """The demo scene's floor's checker scalars (PyVista marks its data modified when set)."""
+    for actor in pl.renderer.actors.values():
+        data = actor.mapper.dataset if actor.mapper is not None else None
+        if data is not None and "checker" in data.cell_data:
+            return data.cell_data["checker"]
+    raise LookupError("the demo scene's floor has no checker scalars")
+
+
 def measure(
     frame: str,
     *,
@@ -94,12 +105,15 @@ def measure(
         for pl in plotters.values():
             pl.render_window.SetDesiredUpdateRate(15.0)
     spinners = {name: _spinner(pl) for name, pl in plotters.items()} if frame == "spin" else {}
+    checkers = {name: _checker(pl) for name, pl in plotters.items()} if frame == "recolour" else {}
     times = {name: [] for name in plotters}
     try:
         for _ in range(rounds):
             for name, pl in plotters.items():
                 if frame == "spin":
                     spinners[name].rotate_z(3.0)
+                elif frame == "recolour":
+                    checkers[name][:] = 1 - checkers[name]
                 elif frame != "still":
                     pl.camera.azimuth += 3.0
                 times[name].append(frame_seconds(pl))

@@ -1,0 +1,99 @@
+"""What a capture's depths key on: the geometry drawn, not its colours."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import pyvista as pv
+import vtk
+
+from pvenvmap.render import actor_data
+
+
+def _actor():
+    pl = pv.Plotter(off_screen=True)
+    mesh = pv.Sphere()
+    mesh["height"] = mesh.points[:, 2].copy()
+    actor = pl.add_mesh(mesh, scalars="height", show_scalar_bar=False)
+    return pl, mesh, actor
+
+
+COLOURS_ALONE = {
+    "colour": lambda pl, mesh, actor: setattr(actor.prop, "color", "red"),
+    "lighting": lambda pl, mesh, actor: setattr(actor.prop, "specular", 0.8),
+    "scalars": lambda pl, mesh, actor: mesh.point_data["height"].__setitem__(slice(None), 0.5),
+    "colour map": lambda pl, mesh, actor: actor.mapper.lookup_table.SetHueRange(0.3, 0.9),
+    "scalar range": lambda pl, mesh, actor: actor.mapper.SetScalarRange(-2, 2),
+}
+
+GEOMETRY = {
+    "points moved": lambda pl, mesh, actor: mesh.points.__setitem__(slice(None), mesh.points * 2),
+    "placement": lambda pl, mesh, actor: setattr(actor, "position", (1.0, 0.0, 0.0)),
+    "hidden": lambda pl, mesh, actor: actor.SetVisibility(False),
+    "wires": lambda pl, mesh, actor: setattr(actor.prop, "style", "wireframe"),
+    "translucent": lambda pl, mesh, actor: setattr(actor.prop, "opacity", 0.5),
+    "culled": lambda pl, mesh, actor: setattr(actor.prop, "culling", "back"),
+    "point size": lambda pl, mesh, actor: setattr(actor.prop, "point_size", 9.0),
+    "clipped": lambda pl, mesh, actor: actor.mapper.AddClippingPlane(vtk.vtkPlane()),
+    "new cells": lambda pl, mesh, actor: mesh.copy_from(pv.Sphere(theta_resolution=9)),
+    "cells edited": lambda pl, mesh, actor: _edit_cells(mesh),
+    "ghost cells": lambda pl, mesh, actor: mesh.cell_data.set_array(
+        np.r_[np.full(10, 32, np.uint8), np.zeros(mesh.n_cells - 10, np.uint8)], "vtkGhostType"
+    ),
+}
+
+
+def _edit_cells(mesh):
+    # in place, as an index array edit does: a cell array's own time does not follow it
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    connectivity = mesh.GetPolys().GetConnectivityArray()
+    ids = vtk_to_numpy(connectivity)
+    ids[[0, 1]] = ids[[1, 0]]
+    connectivity.Modified()
+
+
+@pytest.mark.parametrize("change", COLOURS_ALONE)
+def test_a_change_of_colours_alone_keeps_the_depth_key(change):
+    pl, mesh, actor = _actor()
+    pl.screenshot()
+    depth, redraw = actor_data.depth_key(actor), actor_data.redraw_key(actor)
+    COLOURS_ALONE[change](pl, mesh, actor)
+    assert actor_data.redraw_key(actor) != redraw, "a capture draws it again"
+    assert actor_data.depth_key(actor) == depth
+    pl.close()
+
+
+@pytest.mark.parametrize("change", GEOMETRY)
+def test_a_change_of_what_is_drawn_changes_the_depth_key(change):
+    pl, mesh, actor = _actor()
+    pl.screenshot()
+    depth = actor_data.depth_key(actor)
+    GEOMETRY[change](pl, mesh, actor)
+    assert actor_data.depth_key(actor) != depth
+    pl.close()
+
+
+def test_props_other_than_polygon_data_key_as_they_redraw():
+    pl = pv.Plotter(off_screen=True)
+    volume = pl.add_volume(pv.ImageData(dimensions=(4, 4, 4)).elevation(), show_scalar_bar=False)
+    grid = pl.add_mesh(pv.ImageData(dimensions=(3, 3, 3)))
+    pl.screenshot()
+    for prop in (volume, grid):
+        assert actor_data.depth_key(prop) == actor_data.redraw_key(prop)
+    assert np.isfinite(pl.screenshot()).all()
+    pl.close()
+
+
+def test_the_geometry_caches_key_on_shape_and_normals_not_on_colours():
+    """``change_key`` (far sides, surface distances, the reflector's rays and its self
+    layer) follows the points, normals and cells, not the colours' arrays."""
+    pl, mesh, actor = _actor()
+    pl.screenshot()  # its pipeline run: change_key reads the mapper's input as it is
+    key = actor_data.change_key(actor)
+    mesh.point_data["height"][:] = 2.0
+    mesh.cell_data["id"] = np.arange(mesh.n_cells)
+    assert actor_data.change_key(actor) == key
+    mesh.point_data["Normals"][0] = -mesh.point_data["Normals"][0]
+    assert actor_data.change_key(actor) != key
+    pl.close()
