@@ -413,9 +413,10 @@ def depth_key(prop: vtkProp3D) -> tuple:
 
     For an actor drawn by a polygon mapper whose data is a ``vtkPolyData``: which prop, its
     visibility and placement, what its property draws of it (representation, point and line
-    sizes, spheres and tubes, edges, culling, whether it is opaque), its texture, shader
-    property, mapper, clipping planes, and its data's shape (:func:`geometry_stamp`).  Other
-    props, and the data of other kinds, key as they redraw (colours included).
+    sizes, spheres and tubes, edges, culling, whether it is opaque), its texture, mapper,
+    clipping planes, and its data's shape (:func:`geometry_stamp`); not its shader property,
+    as :func:`redraw_key` (a reflector swaps its own programs).  Other props, and the data
+    of other kinds, key as they redraw (colours included).
     """
     mapper = prop.GetMapper() if prop.IsA("vtkActor") else None
     polygons = mapper is not None and (
@@ -433,7 +434,6 @@ def depth_key(prop: vtkProp3D) -> tuple:
     table = mapper.GetLookupTable()
     planes = mapper.GetClippingPlanes()
     texture = prop.GetTexture()
-    shaders = prop.GetShaderProperty()
     return (
         _address(prop),
         prop.GetVisibility(),
@@ -454,7 +454,6 @@ def depth_key(prop: vtkProp3D) -> tuple:
         # a table with translucent colours makes the prop translucent
         None if table is None or not mapper.GetScalarVisibility() else table.IsOpaque(),
         (_address(texture), texture.GetMTime()) if texture is not None else None,
-        (_address(shaders), shaders.GetMTime()) if shaders is not None else None,
         _address(mapper),
         None
         if planes is None
