@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pyvista as pv
 from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkObject
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
@@ -314,14 +315,17 @@ def _current_input(prop: vtkProp3D):
 
 
 def geometry_stamp(data) -> tuple | int | None:
-    """What of a data set its shape is, as a key: for polygon data its points, point
-    normals, ghost markings and cells (each object and its time: a cell array's own time
-    does not follow its arrays'), not its other point and cell data (colours); for other
-    kinds its whole MTime."""
+    """What of a data set its shape is, as a key: for polygon data its own modification
+    time, its points, point normals, ghost markings and cells (each object and its time: a
+    cell array's own time does not follow its arrays'), not its other point and cell data
+    (colours); for other kinds its whole MTime."""
     if data is None:
         return None
     if not data.IsA("vtkPolyData"):
         return data.GetMTime()
+    # Called through the class, VTK's wrapper calls vtkObject's own GetMTime, which leaves
+    # out the point and cell data: points edited as raw arrays then ``data.Modified()``
+    # (VTK's idiom) are seen, scalars set are not.
     parts = [
         data.GetPoints(),
         data.GetPointData().GetNormals(),
@@ -330,7 +334,8 @@ def geometry_stamp(data) -> tuple | int | None:
     ]
     for cells in (data.GetVerts(), data.GetLines(), data.GetPolys(), data.GetStrips()):
         parts += [cells, cells.GetOffsetsArray(), cells.GetConnectivityArray()]
-    return tuple((_address(p), p.GetMTime()) if p is not None else None for p in parts)
+    stamps = tuple((_address(p), p.GetMTime()) if p is not None else None for p in parts)
+    return (vtkObject.GetMTime(data), *stamps)
 
 
 def change_key(prop: vtkProp3D) -> tuple:
@@ -452,7 +457,7 @@ def depth_key(prop: vtkProp3D) -> tuple:
             p.GetOpacity() >= 1.0,  # a translucent prop leaves no depth
         ),
         # a table with translucent colours makes the prop translucent
-        None if table is None or not mapper.GetScalarVisibility() else table.IsOpaque(),
+        bool(mapper.GetScalarVisibility() and table is not None and not table.IsOpaque()),
         (_address(texture), texture.GetMTime()) if texture is not None else None,
         _address(mapper),
         None

@@ -10,8 +10,8 @@ the per-round ratios.  Frames:
 - ``orbit``: the same turn at the still rate, as a script draws a movie;
 - ``spin``: the camera still and the scene's torus turning 3 degrees a frame about its axis,
   as a script draws a movie of the scene moving beside a still mirror;
-- ``recolour``: the camera still and the floor's checker scalars inverted every frame, as a
-  script draws a scalar field changing beside a still mirror.
+- ``recolour``: the camera still and the torus recoloured every frame (gold, orchid), as a
+  script draws the scene's colours changing beside a still mirror.
 
 ``pvenvmap bench`` reports ``default_still_over_plain``, ``default_drag_over_plain`` and
 ``default_orbit_over_spheremap`` (the default beside the seed's method);
@@ -64,21 +64,12 @@ def _plotter(options, *, window, resolution: int):
 
 
 def _spinner(pl):
-    """The demo scene's torus, set to turn about its own axis."""
+    """The demo scene's torus, set to turn about its own axis (``spin``) or recoloured."""
     actor = next(
         a for a in pl.renderer.actors.values() if np.allclose(a.center, SPINNER_CENTRE, atol=0.2)
     )
     actor.origin = SPINNER_CENTRE
     return actor
-
-
-def _checker(pl):
-    """The demo scene's floor's checker scalars (PyVista marks its data modified when set)."""
-    for actor in pl.renderer.actors.values():
-        data = actor.mapper.dataset if actor.mapper is not None else None
-        if data is not None and "checker" in data.cell_data:
-            return data.cell_data["checker"]
-    raise LookupError("the demo scene's floor has no checker scalars")
 
 
 def measure(
@@ -104,8 +95,8 @@ def measure(
     if frame == "drag":
         for pl in plotters.values():
             pl.render_window.SetDesiredUpdateRate(15.0)
-    spinners = {name: _spinner(pl) for name, pl in plotters.items()} if frame == "spin" else {}
-    checkers = {name: _checker(pl) for name, pl in plotters.items()} if frame == "recolour" else {}
+    moving = frame in ("spin", "recolour")
+    spinners = {name: _spinner(pl) for name, pl in plotters.items()} if moving else {}
     times = {name: [] for name in plotters}
     try:
         for _ in range(rounds):
@@ -113,7 +104,8 @@ def measure(
                 if frame == "spin":
                     spinners[name].rotate_z(3.0)
                 elif frame == "recolour":
-                    checkers[name][:] = 1 - checkers[name]
+                    prop = spinners[name].prop
+                    prop.color = "orchid" if prop.color == "gold" else "gold"
                 elif frame != "still":
                     pl.camera.azimuth += 3.0
                 times[name].append(frame_seconds(pl))

@@ -21,7 +21,7 @@ def _actor():
 COLOURS_ALONE = {
     "colour": lambda pl, mesh, actor: setattr(actor.prop, "color", "red"),
     "lighting": lambda pl, mesh, actor: setattr(actor.prop, "specular", 0.8),
-    "scalars": lambda pl, mesh, actor: mesh.point_data["height"].__setitem__(slice(None), 0.5),
+    "scalars hidden": lambda pl, mesh, actor: setattr(actor.mapper, "scalar_visibility", False),
     "colour map": lambda pl, mesh, actor: actor.mapper.lookup_table.SetHueRange(0.3, 0.9),
     "scalar range": lambda pl, mesh, actor: actor.mapper.SetScalarRange(-2, 2),
 }
@@ -37,10 +37,19 @@ GEOMETRY = {
     "clipped": lambda pl, mesh, actor: actor.mapper.AddClippingPlane(vtk.vtkPlane()),
     "new cells": lambda pl, mesh, actor: mesh.copy_from(pv.Sphere(theta_resolution=9)),
     "cells edited": lambda pl, mesh, actor: _edit_cells(mesh),
+    "raw points, then Modified()": lambda pl, mesh, actor: _edit_raw_points(mesh),
     "ghost cells": lambda pl, mesh, actor: mesh.cell_data.set_array(
         np.r_[np.full(10, 32, np.uint8), np.zeros(mesh.n_cells - 10, np.uint8)], "vtkGhostType"
     ),
 }
+
+
+def _edit_raw_points(mesh):
+    # VTK's idiom: the array edited behind its back, the data set marked modified
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    vtk_to_numpy(mesh.GetPoints().GetData())[:] *= 1.5
+    mesh.Modified()
 
 
 def _edit_cells(mesh):
@@ -87,13 +96,16 @@ def test_props_other_than_polygon_data_key_as_they_redraw():
 
 def test_the_geometry_caches_key_on_shape_and_normals_not_on_colours():
     """``change_key`` (far sides, surface distances, the reflector's rays and its self
-    layer) follows the points, normals and cells, not the colours' arrays."""
-    pl, mesh, actor = _actor()
+    layer) follows the points, normals and cells, not the colours' arrays of the data the
+    mapper draws."""
+    pl, _, actor = _actor()
     pl.screenshot()  # its pipeline run: change_key reads the mapper's input as it is
     key = actor_data.change_key(actor)
-    mesh.point_data["height"][:] = 2.0
-    mesh.cell_data["id"] = np.arange(mesh.n_cells)
+    drawn = actor.mapper.dataset
+    drawn.cell_data["id"] = np.arange(drawn.n_cells)
     assert actor_data.change_key(actor) == key
-    mesh.point_data["Normals"][0] = -mesh.point_data["Normals"][0]
+    normals = drawn.GetPointData().GetNormals()
+    normals.SetTuple3(0, 0.0, 0.0, 1.0)
+    normals.Modified()
     assert actor_data.change_key(actor) != key
     pl.close()
