@@ -314,15 +314,33 @@ def _current_input(prop: vtkProp3D):
     return mapper.GetInputDataObject(0, 0) if mapper is not None else None
 
 
+_STAMPS: dict[str, tuple] = {}
+"""By data address: (its MTime, its polygons' index arrays' times, its stamp)."""
+
+
 def geometry_stamp(data) -> tuple | int | None:
     """What of a data set its shape is, as a key: for polygon data its own modification
     time, its points, point normals, ghost markings and cells (each object and its time: a
     cell array's own time does not follow its arrays'), not its other point and cell data
-    (colours); for other kinds its whole MTime."""
+    (colours); for other kinds its whole MTime.
+
+    Kept while the data's MTime and its polygons' index arrays' times hold (sixteen mirrors
+    read about 800 stamps on their first frame: 0.13 s made afresh each time).
+    """
     if data is None:
         return None
     if not data.IsA("vtkPolyData"):
         return data.GetMTime()
+    polys = data.GetPolys()
+    check = (
+        data.GetMTime(),
+        polys.GetConnectivityArray().GetMTime(),
+        polys.GetOffsetsArray().GetMTime(),
+    )
+    address = data.__this__
+    kept = _STAMPS.get(address)
+    if kept is not None and kept[0] == check:
+        return kept[1]
     # Called through the class, VTK's wrapper calls vtkObject's own GetMTime, which leaves
     # out the point and cell data: points edited as raw arrays then ``data.Modified()``
     # (VTK's idiom) are seen, scalars set are not.
@@ -335,7 +353,11 @@ def geometry_stamp(data) -> tuple | int | None:
     for cells in (data.GetVerts(), data.GetLines(), data.GetPolys(), data.GetStrips()):
         parts += [cells, cells.GetOffsetsArray(), cells.GetConnectivityArray()]
     stamps = tuple((_address(p), p.GetMTime()) if p is not None else None for p in parts)
-    return (vtkObject.GetMTime(data), *stamps)
+    stamp = (vtkObject.GetMTime(data), *stamps)
+    if len(_STAMPS) > 4096:
+        _STAMPS.clear()  # addresses of data sets long gone (a new one has a newer MTime)
+    _STAMPS[address] = (check, stamp)
+    return stamp
 
 
 def change_key(prop: vtkProp3D) -> tuple:
