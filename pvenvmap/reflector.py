@@ -24,7 +24,7 @@ from .geometry import sizing
 from .methods import auto
 from .methods.base import CaptureJob, Method
 from .options import ReflectionOptions
-from .render import actor_data
+from .render import actor_data, shape_keys
 from .render.backdrop import Backdrop, load_environment
 from .render.cube_capture import scene_props, world_lights
 from .render.face_culling import FaceCulling
@@ -434,7 +434,7 @@ class DynamicReflection:
         # The depths of a map whose views were captured over several frames are one
         # scene's only if every one of them saw the same geometry (colours aside).
         geometry = (
-            actor_data.depth_keys(props),
+            shape_keys.depth_keys(props),
             tuple(p.__this__ for p in self._drawn[0]),  # a prop or its proxy
             self._drawn_key[1:],
             np.asarray(self._pending_frame, dtype=float).tobytes(),

@@ -7,7 +7,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pyvista as pv
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkObject
+
+from .shape_keys import geometry_stamp
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
@@ -307,67 +308,23 @@ def _address(vtk_object) -> str | None:
     return None if vtk_object is None else vtk_object.__this__
 
 
-def _current_input(prop: vtkProp3D):
-    # Read as the mapper holds it, without updating its pipeline: an update here would
-    # touch the prop's redraw time and recapture every map that shows it.
+def current_input(prop: vtkProp3D):
+    """The data set ``prop``'s mapper holds now (None for other props), read without
+    updating its pipeline: an update here would touch the prop's redraw time and recapture
+    every map that shows it."""
     mapper = prop.GetMapper() if prop.IsA("vtkActor") else None
     return mapper.GetInputDataObject(0, 0) if mapper is not None else None
 
 
-_STAMPS: dict[str, tuple] = {}
-"""By data address: (its MTime, its polygons' index arrays' times, its stamp)."""
-
-
-def geometry_stamp(data) -> tuple | int | None:
-    """What of a data set its shape is, as a key: for polygon data its own modification
-    time, its points, point normals, ghost markings and cells (each object and its time: a
-    cell array's own time does not follow its arrays'), not its other point and cell data
-    (colours); for other kinds its whole MTime.
-
-    Kept while the data's MTime and its polygons' index arrays' times hold (sixteen mirrors
-    read about 800 stamps on their first frame: 0.13 s made afresh each time).
-    """
-    if data is None:
-        return None
-    if not data.IsA("vtkPolyData"):
-        return data.GetMTime()
-    polys = data.GetPolys()
-    check = (
-        data.GetMTime(),
-        polys.GetConnectivityArray().GetMTime(),
-        polys.GetOffsetsArray().GetMTime(),
-    )
-    address = data.__this__
-    kept = _STAMPS.get(address)
-    if kept is not None and kept[0] == check:
-        return kept[1]
-    # Called through the class, VTK's wrapper calls vtkObject's own GetMTime, which leaves
-    # out the point and cell data: points edited as raw arrays then ``data.Modified()``
-    # (VTK's idiom) are seen, scalars set are not.
-    parts = [
-        data.GetPoints(),
-        data.GetPointData().GetNormals(),
-        data.GetPointData().GetArray("vtkGhostType"),
-        data.GetCellData().GetArray("vtkGhostType"),
-    ]
-    for cells in (data.GetVerts(), data.GetLines(), data.GetPolys(), data.GetStrips()):
-        parts += [cells, cells.GetOffsetsArray(), cells.GetConnectivityArray()]
-    stamps = tuple((_address(p), p.GetMTime()) if p is not None else None for p in parts)
-    stamp = (vtkObject.GetMTime(data), *stamps)
-    if len(_STAMPS) > 4096:
-        _STAMPS.clear()  # addresses of data sets long gone (a new one has a newer MTime)
-    _STAMPS[address] = (check, stamp)
-    return stamp
-
-
 def change_key(prop: vtkProp3D) -> tuple:
     """What caches of a prop's world-space geometry key on: its matrix and its data's
-    shape (:func:`geometry_stamp`: for polygon data, not its colours' arrays).
+    shape (:func:`~pvenvmap.render.shape_keys.geometry_stamp`: for polygon data, not its
+    colours' arrays).
 
     Not the prop's own MTime: VTK's render passes touch it (``SetPropertyKeys``) when a
     translucent prop first joins a frame, which changes nothing it shows.
     """
-    data = _current_input(prop)
+    data = current_input(prop)
     return (tuple(prop.GetMatrix().GetData()), _address(data), geometry_stamp(data))
 
 
@@ -407,7 +364,7 @@ def redraw_key(prop: vtkProp3D) -> tuple:
         prop.GetBackfaceProperty(),
         prop.GetTexture(),
         prop.GetMapper(),
-        _current_input(prop),
+        current_input(prop),
     )
     return (
         _address(prop),
@@ -432,70 +389,6 @@ def redraw_keys(props: Sequence[vtkProp3D], shared: dict | None = None) -> tuple
             key = shared[address] = redraw_key(prop)
         out.append(key)
     return tuple(out)
-
-
-def depth_key(prop: vtkProp3D) -> tuple:
-    """What of a prop a capture's depths show, as a key: :func:`redraw_key` less what
-    colours it alone (its colour, lighting and scalars' colours).
-
-    For an actor drawn by a polygon mapper whose data is a ``vtkPolyData``: which prop, its
-    visibility and placement, what its property draws of it (representation, point and line
-    sizes, spheres and tubes, edges, culling, whether it is opaque), its texture, mapper,
-    clipping planes, and its data's shape (:func:`geometry_stamp`); not its shader property,
-    as :func:`redraw_key` (a reflector swaps its own programs).  Other props, and the data
-    of other kinds, key as they redraw (colours included).
-    """
-    mapper = prop.GetMapper() if prop.IsA("vtkActor") else None
-    polygons = mapper is not None and (
-        mapper.IsA("vtkDataSetMapper")
-        or (mapper.IsA("vtkPolyDataMapper") and not mapper.IsA("vtkCompositePolyDataMapper"))
-    )
-    data = _current_input(prop) if polygons else None
-    if data is None or not data.IsA("vtkPolyData") or prop.IsA("vtkAssembly"):
-        return redraw_key(prop)
-    prop.GetRedrawMTime()  # brings the mapper's input up to date, as redraw_key does
-    data = _current_input(prop)
-    if data is None or not data.IsA("vtkPolyData"):
-        return redraw_key(prop)
-    p = prop.GetProperty()
-    table = mapper.GetLookupTable()
-    planes = mapper.GetClippingPlanes()
-    texture = prop.GetTexture()
-    return (
-        _address(prop),
-        prop.GetVisibility(),
-        prop.GetForceOpaque(),
-        prop.GetForceTranslucent(),
-        tuple(prop.GetMatrix().GetData()),
-        (
-            p.GetRepresentation(),
-            p.GetPointSize(),
-            p.GetLineWidth(),
-            p.GetRenderPointsAsSpheres(),
-            p.GetRenderLinesAsTubes(),
-            p.GetEdgeVisibility(),
-            p.GetBackfaceCulling(),
-            p.GetFrontfaceCulling(),
-            p.GetOpacity() >= 1.0,  # a translucent prop leaves no depth
-        ),
-        # a table with translucent colours makes the prop translucent
-        bool(mapper.GetScalarVisibility() and table is not None and not table.IsOpaque()),
-        (_address(texture), texture.GetMTime()) if texture is not None else None,
-        _address(mapper),
-        None
-        if planes is None
-        else tuple(
-            (_address(planes.GetItemAsObject(i)), planes.GetItemAsObject(i).GetMTime())
-            for i in range(planes.GetNumberOfItems())
-        ),
-        _address(data),
-        geometry_stamp(data),
-    )
-
-
-def depth_keys(props: Sequence[vtkProp3D]) -> tuple:
-    """:func:`depth_key` of each of ``props``."""
-    return tuple(depth_key(p) for p in props)
 
 
 def _skybox_key(skybox) -> tuple:

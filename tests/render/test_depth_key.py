@@ -7,7 +7,7 @@ import pytest
 import pyvista as pv
 import vtk
 
-from pvenvmap.render import actor_data
+from pvenvmap.render import actor_data, shape_keys
 
 
 def _actor():
@@ -66,10 +66,10 @@ def _edit_cells(mesh):
 def test_a_change_of_colours_alone_keeps_the_depth_key(change):
     pl, mesh, actor = _actor()
     pl.screenshot()
-    depth, redraw = actor_data.depth_key(actor), actor_data.redraw_key(actor)
+    depth, redraw = shape_keys.depth_key(actor), actor_data.redraw_key(actor)
     COLOURS_ALONE[change](pl, mesh, actor)
     assert actor_data.redraw_key(actor) != redraw, "a capture draws it again"
-    assert actor_data.depth_key(actor) == depth
+    assert shape_keys.depth_key(actor) == depth
     pl.close()
 
 
@@ -77,9 +77,9 @@ def test_a_change_of_colours_alone_keeps_the_depth_key(change):
 def test_a_change_of_what_is_drawn_changes_the_depth_key(change):
     pl, mesh, actor = _actor()
     pl.screenshot()
-    depth = actor_data.depth_key(actor)
+    depth = shape_keys.depth_key(actor)
     GEOMETRY[change](pl, mesh, actor)
-    assert actor_data.depth_key(actor) != depth
+    assert shape_keys.depth_key(actor) != depth
     pl.close()
 
 
@@ -89,7 +89,7 @@ def test_props_other_than_polygon_data_key_as_they_redraw():
     grid = pl.add_mesh(pv.ImageData(dimensions=(3, 3, 3)))
     pl.screenshot()
     for prop in (volume, grid):
-        assert actor_data.depth_key(prop) == actor_data.redraw_key(prop)
+        assert shape_keys.depth_key(prop) == actor_data.redraw_key(prop)
     assert np.isfinite(pl.screenshot()).all()
     pl.close()
 
