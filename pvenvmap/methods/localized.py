@@ -277,30 +277,33 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
             self._use("search")
             return
         view = screen_cache.view_key(self.renderer, self.actor)
-        key = (view, self._search_inputs())
+        rays = self._rays_frame()
+        key = (view, rays, self._search_inputs())
         if self.screen.key != key:
-            self._search_screen(view)
+            self._search_screen((view, rays))
             self.screen.key = key
         self._use("cached")
 
+    def _rays_frame(self) -> tuple:
+        """What the rays depend on besides the view: the lookup's frame and eye (the last
+        :meth:`face_view`), the capture point and the start offset (the radius)."""
+        turned = self._view
+        return (
+            None if turned is None else tuple(np.asarray(v, dtype=float).tobytes() for v in turned),
+            self._centre.tobytes(),
+            self._radius,
+        )
+
     def _search_inputs(self) -> tuple:
-        """What the hits depend on besides the view: the lookup's frame, the capture point,
-        the search's floats and the geometry of each layer searched, not the map's colours,
-        which the main view fetches at the hits (a recapture for the lights or for colours
-        alone searches nothing)."""
+        """What the hits depend on besides the rays: the search's floats and the geometry
+        of each layer searched, not the map's colours, which the main view fetches at the
+        hits (a recapture for the lights or for colours alone searches nothing)."""
         self_layer, back_layer = self._layers
         geometry = [self._distance_key, self._self_key if self_layer else ()]
         if back_layer != BACK_NONE:
             # a layer with nothing to draw is left out of the keys: it holds nothing
             geometry += [self._layer_keys.get(name, ((), ()))[1] for name in ("back", "shell")]
-        turned = self._view
-        inputs = (
-            self._layers,
-            tuple(geometry),
-            self._search_floats(),
-            None if turned is None else tuple(np.asarray(v, dtype=float).tobytes() for v in turned),
-            self._centre.tobytes(),
-        )
+        inputs = (self._layers, tuple(geometry), self._search_floats())
         if any(part is None for part in geometry):
             # captured without a geometry key (over several frames): every capture counts
             inputs = (*inputs, self.views_rendered)
@@ -318,26 +321,18 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
             self._radius = radius
             self._set_search_floats()
 
-    def _search_screen(self, view: tuple) -> None:
+    def _search_screen(self, rays_key: tuple) -> None:
         """The reflector's rays drawn alone as the main camera sees them, then searched.
 
-        The rays are kept while ``view`` (:func:`~pvenvmap.render.screen_cache.view_key`),
-        the lookup's frame and the capture point hold, and no other reflector of the
-        window drew its own into the shared target since: a recapture alone (objects or
-        lights moved, the camera and the mirror still) only searches them again, without
-        drawing the reflector once more.
+        The rays are kept while ``rays_key`` (the
+        :func:`~pvenvmap.render.screen_cache.view_key` and :meth:`_rays_frame`) holds and
+        no other reflector of the window drew its own into the shared target since: a
+        recapture alone (objects moved, the camera and the mirror still) only searches
+        them again, without drawing the reflector once more.
         """
         rect = self._screen_rect()
         rays = self.deferred.rays
-        turned = self._view
-        key = (
-            self._rays_owner,
-            view,
-            rect,
-            None if turned is None else tuple(np.asarray(v, dtype=float).tobytes() for v in turned),
-            self._centre.tobytes(),
-            self._radius,
-        )
+        key = (self._rays_owner, rays_key, rect)
         if rays.contents != key:
             self._use("rays")
             self.screen.draw(self.actor, self.renderer, target=rays, rect=rect)

@@ -302,9 +302,9 @@ def surface_distance(prop: vtkProp3D, point: ArrayLike) -> float:
     return float(np.linalg.norm(np.asarray(closest) - point))
 
 
-def _address(vtk_object) -> str | None:
-    # A VTK object's own address: a wrapper's id() changes whenever Python lets the
-    # wrapper go and VTK hands out a new one for the same object.
+def address(vtk_object) -> str | None:
+    """A VTK object's own address (None for None), to key on: a wrapper's id() changes
+    whenever Python lets the wrapper go and VTK hands out a new one for the same object."""
     return None if vtk_object is None else vtk_object.__this__
 
 
@@ -325,7 +325,7 @@ def change_key(prop: vtkProp3D) -> tuple:
     translucent prop first joins a frame, which changes nothing it shows.
     """
     data = current_input(prop)
-    return (tuple(prop.GetMatrix().GetData()), _address(data), geometry_stamp(data))
+    return (tuple(prop.GetMatrix().GetData()), address(data), geometry_stamp(data))
 
 
 def redraw_key(prop: vtkProp3D) -> tuple:
@@ -345,13 +345,13 @@ def redraw_key(prop: vtkProp3D) -> tuple:
         # remade the map on every frame.  Its placement and its parts' keys instead.
         parts = prop.GetParts()
         return (
-            _address(prop),
+            address(prop),
             prop.GetVisibility(),
             tuple(prop.GetMatrix().GetData()),
             tuple(redraw_key(parts.GetItemAsObject(i)) for i in range(parts.GetNumberOfItems())),
         )
     if not prop.IsA("vtkActor"):
-        return (_address(prop), prop.GetVisibility(), redraw_time)
+        return (address(prop), prop.GetVisibility(), redraw_time)
     mapper = prop.GetMapper()
     if mapper is not None:
         # A mapper without a lookup table makes its default one when it first draws, which
@@ -367,12 +367,21 @@ def redraw_key(prop: vtkProp3D) -> tuple:
         current_input(prop),
     )
     return (
-        _address(prop),
+        *placement_key(prop),
+        tuple((address(part), part.GetMTime()) if part is not None else None for part in parts),
+    )
+
+
+def placement_key(prop: vtkActor) -> tuple:
+    """Which actor, whether it shows, whether it is forced opaque or translucent, and where
+    it stands: what :func:`redraw_key` and
+    :func:`~pvenvmap.render.shape_keys.depth_key` both begin with."""
+    return (
+        address(prop),
         prop.GetVisibility(),
         prop.GetForceOpaque(),
         prop.GetForceTranslucent(),
         tuple(prop.GetMatrix().GetData()),
-        tuple((_address(part), part.GetMTime()) if part is not None else None for part in parts),
     )
 
 
@@ -404,7 +413,7 @@ def _skybox_key(skybox) -> tuple:
             for i in range(texture.GetNumberOfInputConnections(0))
         )
     return (
-        _address(skybox),
+        address(skybox),
         skybox.GetVisibility(),
         tuple(skybox.GetMatrix().GetData()),
         skybox.GetProjection(),
@@ -412,7 +421,7 @@ def _skybox_key(skybox) -> tuple:
         tuple(skybox.GetFloorPlane()),
         tuple(skybox.GetFloorRight()),
         tuple(skybox.GetFloorTexCoordScale()),
-        (_address(texture), texture.GetMTime(), images) if texture is not None else None,
+        (address(texture), texture.GetMTime(), images) if texture is not None else None,
     )
 
 
@@ -441,7 +450,7 @@ def far_side_surface(actor: vtkActor) -> pv.PolyData | None:
 
 
 def _far_side_entry(actor: vtkActor) -> list:
-    key = (_address(actor), *change_key(actor))
+    key = (address(actor), *change_key(actor))
     if key in _far_sides:
         entry = _far_sides.pop(key)
         _far_sides[key] = entry  # the most recently used

@@ -19,10 +19,6 @@ if TYPE_CHECKING:
     from vtkmodules.vtkRenderingCore import vtkProp3D
 
 
-def _address(vtk_object) -> str | None:
-    return None if vtk_object is None else vtk_object.__this__
-
-
 _STAMPS: dict[str, tuple] = {}
 """By data address: (its MTime, its polygons' index arrays' times, its stamp)."""
 
@@ -61,7 +57,7 @@ def geometry_stamp(data) -> tuple | int | None:
     ]
     for cells in (data.GetVerts(), data.GetLines(), data.GetPolys(), data.GetStrips()):
         parts += [cells, cells.GetOffsetsArray(), cells.GetConnectivityArray()]
-    stamps = tuple((_address(p), p.GetMTime()) if p is not None else None for p in parts)
+    stamps = tuple((actor_data.address(p), p.GetMTime()) if p is not None else None for p in parts)
     stamp = (vtkObject.GetMTime(data), *stamps)
     if len(_STAMPS) > 4096:
         _STAMPS.clear()  # addresses of data sets long gone (a new one has a newer MTime)
@@ -86,8 +82,7 @@ def depth_key(prop: vtkProp3D) -> tuple:
         mapper.IsA("vtkDataSetMapper")
         or (mapper.IsA("vtkPolyDataMapper") and not mapper.IsA("vtkCompositePolyDataMapper"))
     )
-    data = actor_data.current_input(prop) if polygons else None
-    if data is None or not data.IsA("vtkPolyData") or prop.IsA("vtkAssembly"):
+    if not polygons:
         return actor_data.redraw_key(prop)
     prop.GetRedrawMTime()  # brings the mapper's input up to date, as redraw_key does
     data = actor_data.current_input(prop)
@@ -98,11 +93,7 @@ def depth_key(prop: vtkProp3D) -> tuple:
     planes = mapper.GetClippingPlanes()
     texture = prop.GetTexture()
     return (
-        _address(prop),
-        prop.GetVisibility(),
-        prop.GetForceOpaque(),
-        prop.GetForceTranslucent(),
-        tuple(prop.GetMatrix().GetData()),
+        *actor_data.placement_key(prop),
         (
             p.GetRepresentation(),
             p.GetPointSize(),
@@ -116,15 +107,15 @@ def depth_key(prop: vtkProp3D) -> tuple:
         ),
         # a table with translucent colours makes the prop translucent
         bool(mapper.GetScalarVisibility() and table is not None and not table.IsOpaque()),
-        (_address(texture), texture.GetMTime()) if texture is not None else None,
-        _address(mapper),
+        (actor_data.address(texture), texture.GetMTime()) if texture is not None else None,
+        actor_data.address(mapper),
         None
         if planes is None
         else tuple(
-            (_address(planes.GetItemAsObject(i)), planes.GetItemAsObject(i).GetMTime())
+            (actor_data.address(planes.GetItemAsObject(i)), planes.GetItemAsObject(i).GetMTime())
             for i in range(planes.GetNumberOfItems())
         ),
-        _address(data),
+        actor_data.address(data),
         geometry_stamp(data),
     )
 

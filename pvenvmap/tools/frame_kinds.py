@@ -37,7 +37,8 @@ VARIANTS = {
 }
 FRAMES = ("still", "drag", "orbit", "spin", "recolour")
 SPINNER_CENTRE = (-3.0, -3.0, 0.0)
-"""Where :func:`~pvenvmap.tools.scenes.add_demo_scene` puts the torus that ``spin`` turns."""
+"""Where :func:`~pvenvmap.tools.scenes.add_demo_scene` puts the torus ``spin`` turns and
+``recolour`` recolours."""
 
 
 def _plotter(options, *, window, resolution: int):
