@@ -479,7 +479,7 @@ class DynamicReflection:
             screen_diameter=self.screen_diameter(),
             concave=self.checks.concave,
             centre_enclosed=self.checks.centre_enclosed,
-            before_view=self._before_view if self._others else None,
+            before_view=bounces.OtherLookups(self._others) if self._others else None,
             environment=self.renderer,
         )
 
@@ -527,11 +527,6 @@ class DynamicReflection:
         self.method.main_view(still=still, interactive=self._interactive)
         if self.culling.pending:
             self.culling.arm(self.checks)
-
-    def _before_view(self, eye_to_world: np.ndarray, eye_position: np.ndarray) -> None:
-        for other in self._others:
-            other.method.before_other_view()
-            other.face_view(eye_to_world, parallel=False, eye_position=eye_position)
 
     def _drawn_and_clip(
         self, props: Sequence[vtkProp3D], centroid: np.ndarray, face_size: int, scale: float

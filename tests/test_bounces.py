@@ -5,8 +5,13 @@ from __future__ import annotations
 import warnings
 from types import SimpleNamespace
 
+import numpy as np
+import pytest
+import pyvista as pv
+
 from pvenvmap import bounces
 from pvenvmap.diagnostics import ReflectionAccuracyWarning
+from pvenvmap.geometry import cube
 from pvenvmap.tools import measure, scenes
 
 
@@ -42,3 +47,36 @@ def test_two_mirrors_that_see_each_other_show_each_others_maps_from_the_second_f
         pl.close()
     assert second["psnr"] >= first["psnr"] + 1.5, (first["psnr"], second["psnr"])
     assert second["wrong_fraction"] < first["wrong_fraction"], (first, second)
+
+
+def _grid_of_mirrors(options) -> np.ndarray:
+    pl = pv.Plotter(off_screen=True, window_size=(240, 180))
+    try:
+        pl.add_mesh(pv.Plane(center=(0, 0, -0.6), i_size=8, j_size=8), color="white")
+        pl.add_mesh(pv.Cube(center=(0.3, -0.2, 1.4)), color="red")
+        for i in range(3):
+            for j in range(3):
+                sphere = pv.Sphere(radius=0.5, center=(1.6 * i - 1.6, 1.6 * j - 1.6, 0.0))
+                pl.add_mesh(sphere, color="lightblue", dynamic_reflection=options)
+        pl.camera_position = [(6.0, -7.5, 4.5), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)]
+        pl.camera.roll += 20.0  # faces not aligned with the grid
+        pl.render()
+        return pl.screenshot()
+    finally:
+        pl.close()
+
+
+@pytest.mark.parametrize("options", [True, {"method": "cubemap"}])
+def test_mirrors_turned_only_in_the_faces_that_can_show_them_draw_as_if_turned_in_all(
+    options, monkeypatch
+):
+    """Each cube face of a capture turns only the other mirrors whose bounding spheres
+    reach into the cone holding its frustum to its camera: every mirror a face draws
+    must have been turned to it.  Nine mirrors, the default and a cube map, against the
+    same scene with every mirror turned in every face (a cone that holds every sphere)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ReflectionAccuracyWarning)
+        culled = _grid_of_mirrors(options)
+        monkeypatch.setattr(cube, "face_half_angle", lambda scale: np.pi)
+        turned_everywhere = _grid_of_mirrors(options)
+    assert np.array_equal(culled, turned_everywhere)

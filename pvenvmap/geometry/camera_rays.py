@@ -147,3 +147,46 @@ def screen_rect(
     right = max(min(int(np.ceil(hi[0])) + pad, width), left)
     top = max(min(int(np.ceil(hi[1])) + pad, height), bottom)
     return (x0 + left, y0 + bottom, right - left, top - bottom)
+
+
+def rect_projection(
+    rect: tuple[int, int, int, int], viewport: tuple[int, int, int, int]
+) -> np.ndarray:
+    """The normalised-device transform that fills a target with ``rect`` of a viewport.
+
+    Applied after a camera's projection (``rect_projection(...) @ projection``), it draws
+    into a ``width`` x ``height`` target exactly what the camera draws into ``rect`` of
+    ``viewport``: target pixel ``(i, j)``'s centre is the viewport's pixel
+    ``(x0 + i, y0 + j)``'s, so the fragments there interpolate the same values.
+
+    Parameters
+    ----------
+    rect : tuple of int
+        ``(x0, y0, width, height)``, window pixels, inside ``viewport``.
+    viewport : tuple of int
+        ``(x0, y0, width, height)``: the window pixels the normalised device square fills.
+
+    Returns
+    -------
+    (4, 4) float
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from pvenvmap.geometry.camera_rays import rect_projection
+    >>> m = rect_projection((50, 0, 50, 100), (0, 0, 100, 100))
+    >>> m @ [0.0, 0.0, 0.5, 1.0]  # the viewport's centre: the target's left edge
+    array([-1. ,  0. ,  0.5,  1. ])
+    """
+    x0, y0, width, height = (float(v) for v in rect)
+    vx, vy, vwidth, vheight = (float(v) for v in viewport)
+    if width <= 0 or height <= 0:
+        raise ValueError(f"rect {rect} covers no pixel")
+    sx, sy = vwidth / width, vheight / height
+    # the rect's centre in the viewport's normalised device coordinates
+    cx = 2.0 * (x0 + 0.5 * width - vx) / vwidth - 1.0
+    cy = 2.0 * (y0 + 0.5 * height - vy) / vheight - 1.0
+    m = np.eye(4)
+    m[0, 0], m[0, 3] = sx, -cx * sx
+    m[1, 1], m[1, 3] = sy, -cy * sy
+    return m

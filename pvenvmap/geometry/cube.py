@@ -208,6 +208,86 @@ def view_angle_degrees(scale: float) -> float:
     return float(np.degrees(2.0 * np.arctan(scale)))
 
 
+def face_half_angle(scale: float) -> float:
+    """Half-angle (radians) of the narrowest cone about a face's axis that holds its frustum.
+
+    A face widened by ``scale`` reaches ``scale`` along both image axes, so its corners,
+    the directions furthest from the axis, lie at ``atan(scale * sqrt(2))``.
+
+    >>> from pvenvmap.geometry.cube import face_half_angle
+    >>> round(float(np.degrees(face_half_angle(1.0))), 2)
+    54.74
+    """
+    return float(np.arctan(scale * np.sqrt(2.0)))
+
+
+def bounding_spheres(bounds: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    """The spheres through the corners of boxes.
+
+    Parameters
+    ----------
+    bounds : (n, 6) float
+        VTK bounds: ``xmin, xmax, ymin, ymax, zmin, zmax`` of each box.
+
+    Returns
+    -------
+    centres : (n, 3) float
+    radii : (n,) float
+
+    Examples
+    --------
+    >>> from pvenvmap.geometry.cube import bounding_spheres
+    >>> bounding_spheres([[0, 2, 0, 2, 0, 2]])
+    (array([[1., 1., 1.]]), array([1.73205081]))
+    """
+    boxes = np.asarray(bounds, dtype=float).reshape(-1, 6)
+    centres = 0.5 * (boxes[:, 0::2] + boxes[:, 1::2])
+    with np.errstate(invalid="ignore", over="ignore"):
+        radii = 0.5 * np.linalg.norm(boxes[:, 1::2] - boxes[:, 0::2], axis=1)
+    return centres, radii
+
+
+def cone_meets_spheres(
+    apex: ArrayLike, axis: ArrayLike, half_angle: float, centres: ArrayLike, radii: ArrayLike
+) -> np.ndarray:
+    """Whether each sphere reaches into a cone (its apex at ``apex``, opening along ``axis``).
+
+    Conservative: a sphere that holds the apex, or one that is not finite, meets it.
+
+    Parameters
+    ----------
+    apex : (3,) float
+    axis : (3,) float
+        Any length but zero.
+    half_angle : float
+        Radians, up to pi.
+    centres : (n, 3) float
+    radii : (n,) float
+
+    Returns
+    -------
+    (n,) bool
+
+    Examples
+    --------
+    >>> from pvenvmap.geometry.cube import cone_meets_spheres
+    >>> centres = [[0, 0, -5], [0, 0, 5], [2, 0, -3], [4, 0, -3]]
+    >>> cone_meets_spheres((0, 0, 0), (0, 0, -1), 0.5, centres, [1, 1, 1, 1])
+    array([ True, False,  True, False])
+    """
+    offsets = np.asarray(centres, dtype=float) - np.asarray(apex, dtype=float)
+    radii = np.asarray(radii, dtype=float)
+    axis = np.asarray(axis, dtype=float)
+    distance = np.sqrt(np.einsum("ij,ij->i", offsets, offsets))
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        cosine = (offsets @ axis) / (distance * np.sqrt(axis @ axis))
+        angle = np.arccos(np.clip(cosine, -1.0, 1.0))
+        widening = np.arcsin(np.clip(radii / distance, 0.0, 1.0))
+        meets = angle <= half_angle + widening
+    unknown = ~(np.isfinite(distance) & np.isfinite(radii) & np.isfinite(cosine))
+    return meets | (distance <= radii) | unknown
+
+
 def face_coordinates(directions: ArrayLike, frame: FaceFrame) -> np.ndarray:
     """Project directions onto a face's image plane.
 

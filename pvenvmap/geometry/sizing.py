@@ -346,3 +346,31 @@ def bounding_radius(points: ArrayLike, centre: ArrayLike) -> float:
             return radius
     offsets = p.astype(float) - c
     return float(np.sqrt(np.max(np.einsum("ij,ij->i", offsets, offsets))))
+
+
+def storage_size(
+    needed: tuple[int, int], held: tuple[int, int], *, step: int = 64, shrink: bool = True
+) -> tuple[int, int]:
+    """The size to keep a texture at that must hold ``needed`` texels and holds ``held``.
+
+    Grown in steps of ``step`` (a reflector that moves on screen would otherwise be
+    allocated again every frame), and, with ``shrink``, made again at its fit once
+    ``needed`` takes less than a quarter of it.
+
+    Examples
+    --------
+    >>> from pvenvmap.geometry.sizing import storage_size
+    >>> storage_size((100, 30), (0, 0)), storage_size((100, 30), (128, 64))
+    ((128, 64), (128, 64))
+    >>> storage_size((20, 20), (512, 512)), storage_size((20, 20), (512, 512), shrink=False)
+    ((64, 64), (512, 512))
+    """
+    width, height = (max(int(v), 1) for v in needed)
+    if width <= held[0] and height <= held[1]:
+        if not shrink or 4 * width * height >= held[0] * held[1]:
+            return (int(held[0]), int(held[1]))
+        return (-(-width // step) * step, -(-height // step) * step)
+    return (
+        max(-(-width // step) * step, int(held[0]) if not shrink else 0),
+        max(-(-height // step) * step, int(held[1]) if not shrink else 0),
+    )

@@ -59,7 +59,9 @@ class CaptureJob:
     before_view : callable or None
         Called with each capture camera's eye-to-world rotation and world
         position before it renders (other reflectors in view turn their
-        lookups to it).
+        lookups to it), and, as ``half_angle``, the half-angle (radians) of a cone
+        about the camera's axis that holds its frustum where one is known: only
+        the reflectors that reach into it can be drawn.
     environment : vtkRenderer or None
         The main renderer, whose environment the capture renderers share
         (:func:`pvenvmap.render.cube_capture.share_environment`).
@@ -81,7 +83,7 @@ class CaptureJob:
     screen_diameter: float
     concave: bool = False
     centre_enclosed: bool = False
-    before_view: Callable[[np.ndarray, np.ndarray], None] | None = None
+    before_view: Callable[..., None] | None = None
     environment: Any = None
     geometry_key: tuple | None = None
 

@@ -64,7 +64,8 @@ BACK_TEXTURE = "pvenvmapBackTexture"
 BACK_DISTANCE_TEXTURE = "pvenvmapBackDistance"
 SHELL_DISTANCE_TEXTURE = "pvenvmapShellDistance"
 # pvenvmapScale, the first of FLOATS, is the shaded methods' own uniform.
-_UNIFORMS = ("pvenvmapEyeOrigin", *FLOATS[1:])
+_UNIFORMS = ("pvenvmapEyeOrigin", *FLOATS[1:], screen_cache.RECT_UNIFORM)
+SCREEN_RECT = screen_cache.RECT_UNIFORM
 
 _SEARCH = f"""
   vec3 pvenvmapEnvColour = pvenvmapLocalized({", ".join(SAMPLERS)},
@@ -119,6 +120,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         self.screen = ScreenCache(self.window)
         self.deferred = DeferredSearch(self.window)
         self._rays_owner = object()  # marks the shared rays target's contents as this one's
+        self._rays_drawn = (0, 0, 0, 0)  # the rectangle of the rays target they fill
         self.program = "search"  # which of PROGRAMS draws the reflector now
 
     @classmethod
@@ -209,6 +211,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         # VTK declares a custom uniform only once it has a value.
         self._set_search_uniforms(np.zeros(3))
         self._set_search_floats()
+        self._set_screen_rect(self.screen.rect)
         prop.SetTexture(screen_cache.TEXTURE_NAME, self.screen.texture)
 
     def prepare(self, background) -> None:
@@ -335,7 +338,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         key = (self._rays_owner, rays_key, rect)
         if rays.contents != key:
             self._use("rays")
-            self.screen.draw(self.actor, self.renderer, target=rays, rect=rect)
+            self._rays_drawn = self.screen.draw(self.actor, self.renderer, target=rays, rect=rect)
             rays.contents = key
         prop = self.actor.GetProperty()
         textures = {name: prop.GetTexture(name).GetTextureObject() for name in SAMPLERS}
@@ -344,11 +347,17 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
             self.screen.target,
             textures,
             floats,
-            rect=rect,
+            rect=self._rays_drawn,
             self_layer=self._layers[0],
             back_layer=self._layers[1],
         )
+        self._set_screen_rect(self.screen.rect)
         touch_lights(self.window)
+
+    def _set_screen_rect(self, rect: tuple[int, int, int, int]) -> None:
+        """Which window pixels the screen cache's texels hold, from its texel (0, 0) on."""
+        uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
+        uniforms.SetUniform4f(SCREEN_RECT, [float(v) for v in rect])
 
     def _screen_rect(self) -> tuple[int, int, int, int]:
         """The window pixels the reflector can cover (all of the renderer's in a tiled
@@ -409,7 +418,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         self.actor.ForceOpaqueOn()
         view = self._view  # the faces turn the lookup to themselves: turned back after
 
-        def turn_to(eye_to_world: np.ndarray, eye_position: np.ndarray) -> None:
+        def turn_to(eye_to_world: np.ndarray, eye_position: np.ndarray, **_) -> None:
             self.face_view(eye_to_world, parallel=False, eye_position=eye_position)
 
         try:

@@ -17,14 +17,19 @@ import warnings
 from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
-from vtkmodules.vtkCommonMath import vtkMatrix4x4
 
 from ..diagnostics import ReflectionAccuracyWarning
 from ..geometry import mirror
 from ..geometry.shape import even_sample
 from ..render import surface_shader
 from ..render import vtk_classes as vtk
-from ..render.actor_data import change_key, mapper_input, matrix_to_numpy, world_surface
+from ..render.actor_data import (
+    change_key,
+    mapper_input,
+    matrix_to_numpy,
+    numpy_to_matrix,
+    world_surface,
+)
 from ..render.cube_capture import detach_props, share_environment
 from ..render.framebuffers import (
     RenderTarget,
@@ -299,8 +304,8 @@ class PlanarMethod(ShadedMethod):
         main_camera = self.renderer.GetActiveCamera()
         camera = ren.GetActiveCamera()
         camera.DeepCopy(main_camera)
-        camera.SetModelTransformMatrix(_vtk_matrix(reflect))
-        camera.SetExplicitProjectionTransformMatrix(_vtk_matrix(projection))
+        camera.SetModelTransformMatrix(numpy_to_matrix(reflect))
+        camera.SetExplicitProjectionTransformMatrix(numpy_to_matrix(projection))
         camera.UseExplicitProjectionTransformMatrixOn()
         if skies:
             _place_sky_camera(sky.GetActiveCamera(), main_camera, reflect, lookup)
@@ -389,7 +394,7 @@ def _place_sky_camera(camera, main_camera, reflect: np.ndarray, projection) -> N
     camera.SetFocalPoint(*focal[:3])
     camera.SetViewUp(*(reflect[:3, :3] @ np.asarray(main_camera.GetViewUp(), dtype=float)))
     flip = np.diag([-1.0, 1.0, 1.0, 1.0])
-    camera.SetExplicitProjectionTransformMatrix(_vtk_matrix(np.asarray(projection) @ flip))
+    camera.SetExplicitProjectionTransformMatrix(numpy_to_matrix(np.asarray(projection) @ flip))
     camera.UseExplicitProjectionTransformMatrixOn()
 
 
@@ -412,11 +417,3 @@ def _snap(rect: ArrayLike, width: int, height: int):
     y1 = max(math.ceil((rect[3] + 1) / 2 * height), y0 + 1)
     snapped = (2 * x0 / width - 1, 2 * x1 / width - 1, 2 * y0 / height - 1, 2 * y1 / height - 1)
     return snapped, (x1 - x0, y1 - y0)
-
-
-def _vtk_matrix(m: np.ndarray) -> vtkMatrix4x4:
-    out = vtkMatrix4x4()
-    for i in range(4):
-        for j in range(4):
-            out.SetElement(i, j, float(m[i, j]))
-    return out

@@ -24,6 +24,15 @@ def matrix_to_numpy(matrix: vtkMatrix4x4) -> np.ndarray:
     return np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])
 
 
+def numpy_to_matrix(m: ArrayLike) -> vtkMatrix4x4:
+    """A ``vtkMatrix4x4`` of a (4, 4) float array."""
+    from . import vtk_classes as vtk
+
+    out = vtk.vtkMatrix4x4()
+    out.DeepCopy([float(v) for v in np.asarray(m, dtype=float).ravel()])
+    return out
+
+
 def eye_to_world(renderer: vtkRenderer) -> np.ndarray:
     """(3, 3) rotation from the renderer's camera (eye) frame to the world."""
     from ..geometry.cube import eye_to_world_from_view_matrix

@@ -195,8 +195,10 @@ class CubeCapture:
             Which faces to render (default all six).
         before_face : callable, optional
             Called with each face's eye-to-world rotation (columns right, up,
-            back) and the capture position before it renders, so that other
-            reflectors in view can orient their own lookups to the face camera.
+            back), the capture position and ``half_angle``, the half-angle of a cone
+            about the face's axis that holds its frustum
+            (:func:`~pvenvmap.geometry.cube.face_half_angle`), before it renders, so that
+            other reflectors in view can orient their own lookups to the face camera.
         environment : vtkRenderer, optional
             The main renderer, whose environment the faces share (:func:`share_environment`).
         """
@@ -207,6 +209,7 @@ class CubeCapture:
         angle = cube.view_angle_degrees(scale)
         centroid = np.asarray(centroid, dtype=float)
         indices = list(range(len(frames)) if faces is None else faces)
+        half_angle = cube.face_half_angle(scale)
         with saved_framebuffers(self._window), virtual_window(self._window, width, height):
             self.atlas.bind_for_drawing()
             for i in indices:
@@ -216,7 +219,11 @@ class CubeCapture:
                     i, frame, centroid, angle, clip, origin=(column * face_size, row * face_size)
                 )
                 if before_face is not None:
-                    before_face(np.column_stack([frame.right, frame.up, -frame.forward]), centroid)
+                    before_face(
+                        np.column_stack([frame.right, frame.up, -frame.forward]),
+                        centroid,
+                        half_angle=half_angle,
+                    )
                 ren.Render()
                 self.faces_rendered += 1
 

@@ -23,8 +23,10 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from ..geometry.camera_rays import rect_projection
+from ..geometry.sizing import storage_size
 from . import vtk_classes as vtk
-from .actor_data import change_key, composite_matrix
+from .actor_data import change_key, composite_matrix, matrix_to_numpy, numpy_to_matrix
 from .cube_capture import detach_props
 from .framebuffers import RenderTarget, clear_rect, saved_framebuffers
 
@@ -33,6 +35,10 @@ if TYPE_CHECKING:
 
 TEXTURE_NAME = "pvenvmapScreen"
 
+RECT_UNIFORM = "pvenvmapScreenRect"
+"""The reflector's ``vec4`` uniform: which window pixels (``x0, y0, width, height``) the
+cache's texels hold, from its texel (0, 0) on (:attr:`ScreenCache.rect`)."""
+
 READ_GLSL = """
 const ivec2 pvenvmapAround[8] = ivec2[8](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1),
                                          ivec2(-1, -1), ivec2(1, -1), ivec2(-1, 1), ivec2(1, 1));
@@ -40,8 +46,8 @@ vec2 pvenvmapCached(sampler2D screen)
 {
   // this pixel's hit from the cache; a silhouette pixel whose centre the cache's
   // single sample missed takes a covered neighbour's
-  ivec2 size = textureSize(screen, 0);
-  ivec2 p = clamp(ivec2(gl_FragCoord.xy), ivec2(0), size - 1);
+  ivec2 size = ivec2(pvenvmapScreenRect.zw);
+  ivec2 p = clamp(ivec2(gl_FragCoord.xy) - ivec2(pvenvmapScreenRect.xy), ivec2(0), size - 1);
   vec2 c = texelFetch(screen, p, 0).rg;
   for (int k = 0; k < 8 && c.x < 0.25; ++k)
   {
@@ -51,8 +57,8 @@ vec2 pvenvmapCached(sampler2D screen)
 }
 """
 """GLSL: ``pvenvmapCached(sampler2D)``, the cached hit of this fragment's pixel (x under
-0.25: none).  The sampler is a parameter: VTK declares the property's textures after the
-``//VTK::Light::Dec`` tag this is placed at."""
+0.25: none), read through :data:`RECT_UNIFORM`.  The sampler is a parameter: VTK declares
+the property's textures after the ``//VTK::Light::Dec`` tag this is placed at."""
 
 
 def view_key(renderer: vtkRenderer, actor: vtkActor) -> tuple:
@@ -111,6 +117,7 @@ class ScreenCache:
         # written by the search's quad, which tests no depth
         self.target = RenderTarget(render_window, depth=False, floats=True, pairs=True)
         self.key = None  # what the hits it holds were searched for (the caller's key)
+        self.rect = (0, 0, 1, 1)  # the window pixels its texels from (0, 0) on hold
         self.draws = 0
 
     @property
@@ -130,39 +137,68 @@ class ScreenCache:
         renderer: vtkRenderer,
         target: RenderTarget,
         *,
-        rect: tuple[int, int, int, int] | None = None,
-    ) -> None:
-        """Draw ``actor`` alone as ``renderer``'s camera sees it into ``target`` (with a
-        depth buffer), sized to the window as the cache is.
+        rect: tuple[int, int, int, int],
+    ) -> tuple[int, int, int, int]:
+        """Draw ``actor`` alone as ``renderer``'s camera sees ``rect`` of the window into
+        ``target`` (with a depth buffer), which is sized to hold it as the cache is.
 
         The actor's program must write what the target holds while this runs (the
-        caller sets it to: the rays the search then fills the cache from).
-        With ``rect`` (``(x0, y0, width, height)`` px, holding all the actor covers) only
-        that rectangle is cleared first: the rest keeps what it held.
+        caller sets it to: the rays the search then fills the cache from).  ``rect``
+        (``(x0, y0, width, height)`` window pixels) must hold all the actor covers: only
+        it is drawn, into texels ``(0, 0)`` to ``(width, height)`` of the targets, with
+        the camera's projection narrowed to it
+        (:func:`~pvenvmap.geometry.camera_rays.rect_projection`), so that texel ``(i, j)``
+        is window pixel ``(x0 + i, y0 + j)`` (:attr:`rect`).  In a tiled render (a
+        screenshot's ``scale``) or a stereo one, whose projections VTK makes per tile or
+        eye, the targets are the window's size and ``rect`` is drawn where it lies.
+
+        Returns
+        -------
+        tuple of int
+            The rectangle of the targets drawn: what the search reads and writes (no
+            pixel where ``rect`` has none: nothing is drawn).
         """
-        width, height = self._window.GetActualSize()
-        self.target.ensure_size(max(int(width), 1), max(int(height), 1))
-        target.ensure_size(*self.target.size)
+        window = self._window
+        if rect[2] <= 0 or rect[3] <= 0:
+            self.rect = tuple(int(v) for v in rect)  # out of view: no pixel to hold
+            return (0, 0, 0, 0)
         ren = self.renderer
         props = ren.GetViewProps()
         if props.GetNumberOfItems() != 1 or props.GetItemAsObject(0) is not actor:
             detach_props(ren)
             ren.AddViewProp(actor)
-        ren.SetViewport(renderer.GetViewport())
         camera = ren.GetActiveCamera()
         camera.DeepCopy(renderer.GetActiveCamera())
+        x0, y0, width, height = (int(v) for v in rect)
+        size = tuple(int(v) for v in window.GetActualSize())
+        if tuple(window.GetTileScale()) != (1, 1) or window.GetStereoRender():
+            needed, drawn, self.rect = size, (x0, y0, width, height), (0, 0, *size)
+            ren.SetViewport(renderer.GetViewport())
+        else:
+            needed, drawn, self.rect = (width, height), (0, 0, width, height), rect
+            viewport = (*renderer.GetOrigin(), *renderer.GetSize())
+            projection = matrix_to_numpy(
+                camera.GetProjectionTransformMatrix(viewport[2] / max(viewport[3], 1), -1, 1)
+            )
+            narrowed = rect_projection(rect, viewport) @ projection
+            camera.SetExplicitProjectionTransformMatrix(numpy_to_matrix(narrowed))
+            camera.UseExplicitProjectionTransformMatrixOn()
+            ren.SetViewport(0.0, 0.0, width / max(size[0], 1), height / max(size[1], 1))
+        self.target.ensure_size(*storage_size(needed, self.target.size))
+        # shared by the window's reflectors, largest first: grown, never shrunk
+        target.ensure_size(*storage_size(needed, target.size, shrink=False))
         # Without this a reflector moved under a still camera drew nothing here: VTK
         # kept the matrices it had sent with the camera copied last
         camera.Modified()
-        with saved_framebuffers(self._window):
+        with saved_framebuffers(window):
             target.bind_for_drawing()
-            # A whole window of two float targets is a memset a software rasterizer
-            # pays per reflector per change; what the actor can cover is enough.
-            ren.SetErase(rect is None)
-            if rect is not None:
-                clear_rect(self._window, rect)
+            # Two float targets cleared whole are a memset a software rasterizer pays per
+            # reflector per change; what the actor can cover is enough.
+            ren.SetErase(False)
+            clear_rect(window, drawn)
             ren.Render()
         self.draws += 1
+        return drawn
 
     def release(self) -> None:
         """Drop the actor (without releasing its GPU data) and free the texture."""

@@ -6,6 +6,7 @@
 
 from vtkmodules.vtkCommonCore import VTK_FLOAT, VTK_UNSIGNED_CHAR, reference, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkCellLocator, vtkImageData, vtkPolyData
+from vtkmodules.vtkCommonMath import vtkMatrix4x4
 from vtkmodules.vtkFiltersCore import vtkQuadricClustering
 from vtkmodules.vtkRenderingCore import (
     VTK_FLAT,
@@ -43,6 +44,7 @@ __all__ = [
     "vtkCellLocator",
     "vtkImageData",
     "vtkLight",
+    "vtkMatrix4x4",
     "vtkOpenGLFramebufferObject",
     "vtkOpenGLRenderUtilities",
     "vtkOpenGLTexture",

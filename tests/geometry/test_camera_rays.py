@@ -1,5 +1,6 @@
 """The pixels a box can cover on screen (:func:`pvenvmap.geometry.camera_rays.screen_rect`):
-every point of the box in front of the eye projects inside the rectangle."""
+every point of the box in front of the eye projects inside the rectangle; and the
+projection narrowed to such a rectangle (:func:`~pvenvmap.geometry.camera_rays.rect_projection`)."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from pvenvmap.geometry import camera_rays
 from pvenvmap.geometry.camera_rays import screen_rect
 
 VIEWPORT = (10, 20, 320, 240)
@@ -73,3 +75,30 @@ def test_a_box_round_the_eye_covers_the_whole_viewport_and_one_out_of_view_nothi
     assert screen_rect(aside, matrix, VIEWPORT, pad=0)[2] == 0
     small = screen_rect((-0.1, 0.1, -0.1, 0.1, -0.1, 0.1), matrix, VIEWPORT, pad=0)
     assert 0 < small[2] < 40 and 0 < small[3] < 40
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.tuples(st.integers(0, 300), st.integers(0, 300), st.integers(1, 900), st.integers(1, 900)),
+    st.floats(0, 1),
+    st.floats(0, 1),
+    st.floats(0, 1),
+    st.floats(0, 1),
+)
+def test_a_narrowed_projection_puts_each_target_pixel_where_the_viewports_was(
+    viewport, fx, fy, fw, fh
+):
+    vx, vy, vw, vh = viewport
+    width, height = max(1, round(fw * vw)), max(1, round(fh * vh))
+    x0, y0 = vx + round(fx * (vw - width)), vy + round(fy * (vh - height))
+    m = camera_rays.rect_projection((x0, y0, width, height), viewport)
+    i, j = np.meshgrid(np.arange(width), np.arange(height))
+    # the viewport's pixel (x0 + i, y0 + j)'s centre in its normalised device coordinates
+    ndc = np.stack(
+        [2 * (x0 + i + 0.5 - vx) / vw - 1, 2 * (y0 + j + 0.5 - vy) / vh - 1], axis=-1
+    ).reshape(-1, 2)
+    points = np.column_stack([ndc, np.full(len(ndc), 0.3), np.ones(len(ndc))])
+    narrowed = points @ m.T
+    target = np.stack([2 * (i + 0.5) / width - 1, 2 * (j + 0.5) / height - 1], -1).reshape(-1, 2)
+    np.testing.assert_allclose(narrowed[:, :2], target, atol=1e-9)
+    np.testing.assert_array_equal(narrowed[:, 2:], points[:, 2:])  # depth and w untouched

@@ -98,3 +98,49 @@ def test_widened_field_of_view_leaves_the_margin():
     assert cube.view_angle_degrees(scale) > 90.0
     with pytest.raises(ValueError, match="face_size"):
         cube.fov_scale(2)
+
+
+vectors = st.lists(st.floats(-10, 10), min_size=3, max_size=3)
+
+
+@settings(max_examples=200, deadline=None)
+@given(unit_quaternions, st.floats(-1, 1), st.floats(-1, 1), st.floats(1.0, 1.2))
+def test_a_faces_cone_holds_every_direction_of_its_frustum(q, a, b, scale):
+    # a direction through the face's image plane at (a, b) of its half-width
+    frame = cube.face_frames(Rotation.from_quat(q).as_matrix())[0]
+    direction = frame.forward + scale * (a * frame.right + b * frame.up)
+    cosine = direction @ frame.forward / np.linalg.norm(direction)
+    assert np.arccos(min(cosine, 1.0)) <= cube.face_half_angle(scale) + 1e-12
+
+
+@settings(max_examples=300, deadline=None)
+@given(vectors, vectors, st.floats(0.01, 5), st.floats(0.05, 3.0), vectors)
+def test_cone_meets_every_sphere_it_reaches_and_none_it_misses(apex, axis, radius, half, offset):
+    apex, axis, offset = (np.asarray(v, dtype=float) for v in (apex, axis, offset))
+    if np.linalg.norm(axis) < 1e-3:
+        return
+    axis = axis / np.linalg.norm(axis)
+    centre = apex + offset
+    meets = cube.cone_meets_spheres(apex, axis, half, centre[None], [radius])[0]
+    # the sphere's point nearest the cone's axis ray decides, sampled densely
+    directions = np.random.default_rng(0).normal(size=(4000, 3))
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    points = centre + radius * directions * np.random.default_rng(1).random((4000, 1)) ** (1 / 3)
+    rel = points - apex
+    norms = np.linalg.norm(rel, axis=1)
+    inside = (rel @ axis) >= norms * np.cos(half) - 1e-12
+    if inside.any():
+        assert meets  # a point of the sphere lies in the cone: never culled
+    distance = np.linalg.norm(offset)
+    if distance > radius:
+        gap = np.arccos(np.clip(offset @ axis / distance, -1, 1)) - np.arcsin(radius / distance)
+        if gap > half + 1e-9:
+            assert not meets  # wholly outside: left out
+
+
+def test_spheres_not_finite_or_around_the_apex_always_meet():
+    centres, radii = cube.bounding_spheres(
+        [[-1, 1, -1, 1, -1, 1], [0, np.inf, 0, 1, 0, 1], [5, 6, 5, 6, 5, 6]]
+    )
+    meets = cube.cone_meets_spheres((0, 0, 0), (0, 0, -1), 0.1, centres, radii)
+    assert meets.tolist() == [True, True, False]

@@ -121,3 +121,23 @@ def test_the_bounding_radius_of_single_precision_points_is_exact_enough(offset, 
     assert sizing.bounding_radius(points, centre) == pytest.approx(exact, rel=1e-3)
     assert sizing.bounding_radius(points.astype(float), centre) == pytest.approx(exact, rel=1e-12)
     assert sizing.bounding_radius(np.zeros((0, 3), np.float32), centre) == 0.0
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.tuples(st.integers(1, 2000), st.integers(1, 2000)),
+    st.tuples(st.integers(0, 2000), st.integers(0, 2000)),
+    st.booleans(),
+)
+def test_storage_holds_what_is_needed_and_a_shared_one_never_shrinks(needed, held, shrink):
+    size = sizing.storage_size(needed, held, shrink=shrink)
+    assert size[0] >= needed[0] and size[1] >= needed[1]
+    if not shrink:
+        assert size[0] >= held[0] and size[1] >= held[1]
+    # kept while it holds what is needed and is not four times too large
+    if (
+        needed[0] <= held[0]
+        and needed[1] <= held[1]
+        and 4 * needed[0] * needed[1] >= held[0] * held[1]
+    ):
+        assert size == held

@@ -10,6 +10,8 @@ pixels it did not.
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pytest
 import pyvista as pv
@@ -257,8 +259,9 @@ def test_a_moved_reflector_is_searched_where_it_is_now(monkeypatch):
 
 
 def test_a_windows_reflectors_share_one_pair_of_ray_textures():
-    """Each reflector draws its rays and searches them before the next: one window-sized
-    pair of float textures serves them all, freed with the last."""
+    """Each reflector draws its rays and searches them before the next: one pair of float
+    textures, as large as the largest reflector's rectangle on screen, serves them all,
+    freed with the last."""
     from pvenvmap.methods.localized_deferred import DeferredSearch
 
     pl, reflection, _ = _scene(second=True)
@@ -267,7 +270,13 @@ def test_a_windows_reflectors_share_one_pair_of_ray_textures():
     assert other.method.name == "localized"
     assert reflection.method.deferred.rays is other.method.deferred.rays
     key = pl.render_window.__this__
-    assert DeferredSearch._shared[key][0].size == tuple(pl.render_window.GetActualSize())
+    size = DeferredSearch._shared[key][0].size
+    for r in (reflection, other):
+        rect = r.method.screen.rect
+        assert rect[2] <= size[0] and rect[3] <= size[1]
+        assert r.method.screen.target.size[0] >= rect[2]
+    window = pl.render_window.GetActualSize()
+    assert size[0] * size[1] < 0.5 * window[0] * window[1]  # not the window's
     pl.reflections.remove(other.actor)
     assert key in DeferredSearch._shared
     pl.render()
@@ -311,7 +320,8 @@ def test_a_resized_window_is_searched_at_its_new_size():
     pl.render()
     image = pl.screenshot().astype(int)
     assert image.shape[:2] == (360, 300)
-    assert reflection.method.screen.target.size == (300, 360)
+    x0, y0, width, height = reflection.method.screen.rect
+    assert x0 >= 0 and x0 + width <= 300 and y0 >= 0 and y0 + height <= 360
     pl.close()
     fresh = pv.Plotter(off_screen=True, window_size=(300, 360))
     fresh.add_mesh(pv.Cube(center=(2.5, 0, 0)), color="red")
@@ -421,3 +431,61 @@ def test_with_every_object_near_a_sky_behind_them_is_looked_up_not_searched():
     assert method.back_capture.faces_rendered == drawn, "the sky alone: kept"
     pl.close()
     np.testing.assert_array_equal(turned, _fresh_and_turned(scene))
+
+
+@pytest.mark.parametrize("zoom", [0.4, 3.0])
+def test_the_rays_and_the_cache_hold_what_the_mirror_covers_and_no_more(monkeypatch, zoom):
+    """The rays and the hits are drawn for the mirror's rectangle on screen alone, the
+    camera's projection narrowed to it: small on screen (zoomed out) its textures are a
+    fraction of the window's, and cut by the window's edge (zoomed in past its corner)
+    it is drawn as far as the window goes; both show what the search in the surface's
+    own program shows."""
+
+    def framed(cached: bool):
+        with monkeypatch.context() as patch:
+            if not cached:
+                patch.setattr(screen_cache, "can_cache", lambda actor: False)
+            pl, reflection, _ = _scene()
+            pl.camera.zoom(zoom)
+            pl.camera.azimuth += 25.0  # the mirror off the window's centre
+            image = pl.screenshot().astype(int)
+            method = reflection.method
+            rect, size = method.screen.rect, method.screen.target.size
+            rays = method.deferred.rays.size
+            pl.close()
+        return image, rect, size, rays
+
+    expected, *_ = framed(False)
+    image, rect, size, rays = framed(True)
+    window = SIZE[0] * SIZE[1]
+    x0, y0, width, height = rect
+    assert x0 >= 0 and x0 + width <= SIZE[0] and y0 >= 0 and y0 + height <= SIZE[1]
+    assert size[0] >= width and size[1] >= height and rays[0] >= width and rays[1] >= height
+    if zoom < 1:
+        assert size[0] * size[1] < 0.25 * window and rays[0] * rays[1] < 0.25 * window
+    else:
+        assert width == SIZE[0] or height == SIZE[1] or x0 == 0 or y0 == 0  # cut by an edge
+    changed = np.abs(image - expected).max(axis=2) > 2
+    assert changed.mean() < 0.01
+
+
+def test_a_mirror_out_of_view_and_back_draws_what_it_drew_before():
+    """Out of view it covers no pixel: nothing is drawn or searched for it, and nothing
+    is said; back in view it is drawn for its new rectangle."""
+    pl, reflection, _ = _scene()
+    first = pl.screenshot().astype(int)
+    searches = reflection.method.deferred.searches
+    position, focal, up = (np.asarray(v, dtype=float) for v in CAMERA)
+    aside = 40.0 * np.cross(focal - position, up) / np.linalg.norm(focal - position)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        pl.camera_position = [tuple(position + aside), tuple(focal + aside), tuple(up)]
+        pl.render()
+        assert 0 in reflection.method.screen.rect[2:]
+        assert reflection.method.deferred.searches == searches
+        pl.camera_position = CAMERA
+        pl.render()
+        back = pl.screenshot().astype(int)
+    pl.close()
+    assert reflection.method.deferred.searches == searches + 1
+    assert np.mean(np.abs(back - first).max(axis=2) > 2) < 0.002
