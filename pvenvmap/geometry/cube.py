@@ -288,6 +288,54 @@ def cone_meets_spheres(
     return meets | (distance <= radii) | unknown
 
 
+def face_meets_boxes(
+    apex: ArrayLike, frame: FaceFrame, scale: float, bounds: ArrayLike
+) -> np.ndarray:
+    """Whether each box can show in a face: it is not wholly outside one of the planes
+    that bound the face's view (its four sides, ``scale`` wide, and the plane through
+    ``apex`` across its axis).
+
+    Conservative: a box may pass and still fall outside the view near a corner, and a box
+    that is not finite passes.
+
+    Parameters
+    ----------
+    apex : (3,) float
+        The face camera's position.
+    frame : FaceFrame
+    scale : float
+        ``tan`` of the face's half field of view (:func:`fov_scale`).
+    bounds : (n, 6) float
+        VTK bounds: ``xmin, xmax, ymin, ymax, zmin, zmax`` of each box.
+
+    Returns
+    -------
+    (n,) bool
+
+    Examples
+    --------
+    >>> from pvenvmap.geometry.cube import face_frames, face_meets_boxes
+    >>> front = face_frames()[0]  # looks along +z
+    >>> face_meets_boxes((0, 0, 0), front, 1.0, [[-1, 1, -1, 1, 4, 5], [-1, 1, -1, 1, -5, -4]])
+    array([ True, False])
+    """
+    boxes = np.asarray(bounds, dtype=float).reshape(-1, 6)
+    corners = np.stack(np.meshgrid([0, 1], [2, 3], [4, 5], indexing="ij"), axis=-1).reshape(-1, 3)
+    with np.errstate(invalid="ignore", over="ignore"):
+        points = boxes[:, corners] - np.asarray(apex, dtype=float)  # (n, 8, 3)
+        ahead = points @ frame.forward
+        across = points @ frame.right
+        up = points @ frame.up
+        outside = (
+            np.all(ahead < 0.0, axis=1)
+            | np.all(across > scale * ahead, axis=1)
+            | np.all(-across > scale * ahead, axis=1)
+            | np.all(up > scale * ahead, axis=1)
+            | np.all(-up > scale * ahead, axis=1)
+        )
+    return ~outside | ~np.all(np.isfinite(boxes), axis=1)
+
+
 def face_coordinates(directions: ArrayLike, frame: FaceFrame) -> np.ndarray:
     """Project directions onto a face's image plane.
 

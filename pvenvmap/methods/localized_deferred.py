@@ -144,8 +144,8 @@ class DeferredSearch:
     ) -> None:
         """Search the pixels of ``rect`` (``(x0, y0, width, height)``) that :attr:`rays`
         holds into ``destination`` (an RG32F target of the same size): each one's hit
-        (:data:`~pvenvmap.methods.localized_glsl.HIT_GLSL`), 0 where no ray is.  Pixels
-        outside ``rect`` keep what they held.
+        (:data:`~pvenvmap.methods.localized_glsl.HIT_GLSL`), 0 where no ray is: the
+        destination is cleared whole first (it holds one reflector's rectangle).
 
         ``textures`` maps each of :data:`SAMPLERS` to a ``vtkTextureObject``, ``floats``
         each of :data:`FLOATS` to its value.  On a software rasterizer a block of pixels

@@ -16,7 +16,7 @@ import numpy as np
 
 from ..geometry import cube
 from . import vtk_classes as vtk
-from .framebuffers import RenderTarget, saved_framebuffers, virtual_window
+from .framebuffers import RenderTarget, clear_bound, saved_framebuffers, virtual_window
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
@@ -112,6 +112,12 @@ def share_environment(main: vtkRenderer, capture: vtkRenderer) -> None:
     capture.SetUseImageBasedLighting(lit)
 
 
+def _bounds(prop: vtkProp3D) -> tuple:
+    """A prop's bounds, not finite where it has none (a skybox: in every face)."""
+    bounds = prop.GetBounds()
+    return (np.nan,) * 6 if bounds is None else tuple(bounds)
+
+
 class CubeCapture:
     """Six face renderers and the 2x3 atlas they fill.
 
@@ -135,7 +141,8 @@ class CubeCapture:
         self.face_size = 0
         self.scale = 1.0
         self._props: list = []
-        self.faces_rendered = 0
+        self.faces_rendered = 0  # faces captured, drawn or not
+        self.faces_empty = 0  # of those, left the background: nothing reached them
 
     def _sync(
         self,
@@ -210,10 +217,23 @@ class CubeCapture:
         centroid = np.asarray(centroid, dtype=float)
         indices = list(range(len(frames)) if faces is None else faces)
         half_angle = cube.face_half_angle(scale)
+        # All six cleared at once (a fill), each face's scissored clear left out: Mesa draws
+        # a scissored clear as a quad, another program for llvmpipe to compile.  A face
+        # updated alone (time slicing) clears its own square, keeping the others'.
+        whole = len(set(indices)) == len(frames) == cube.ATLAS_COLUMNS * cube.ATLAS_ROWS
+        # A face that no prop can show in is the background the whole clear left
+        # (sixteen mirrors' layers behind near objects: a third of their faces).
+        boxes = [_bounds(prop) for prop in props]
         with saved_framebuffers(self._window), virtual_window(self._window, width, height):
             self.atlas.bind_for_drawing()
+            if whole:
+                clear_bound(self._window, background, alpha=1.0)
             for i in indices:
                 frame = frames[i]
+                if whole and not cube.face_meets_boxes(centroid, frame, scale, boxes).any():
+                    self.faces_rendered += 1
+                    self.faces_empty += 1
+                    continue
                 column, row = i % cube.ATLAS_COLUMNS, i // cube.ATLAS_COLUMNS
                 ren = self.place_face_camera(
                     i, frame, centroid, angle, clip, origin=(column * face_size, row * face_size)
@@ -224,6 +244,7 @@ class CubeCapture:
                         centroid,
                         half_angle=half_angle,
                     )
+                ren.SetErase(not whole)
                 ren.Render()
                 self.faces_rendered += 1
 

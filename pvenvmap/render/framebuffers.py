@@ -263,17 +263,23 @@ class RenderTarget:
         self.contents = None
 
 
-def clear_rect(render_window: vtkRenderWindow, rect) -> None:
-    """Clear ``rect`` (``(x0, y0, width, height)`` px) of the bound framebuffer's colour
-    attachments to transparent black and its depth to the far plane."""
+def clear_bound(
+    render_window: vtkRenderWindow, rgb: ArrayLike = (0.0, 0.0, 0.0), alpha: float = 0.0
+) -> None:
+    """Clear the bound framebuffer whole: its colour attachments to ``rgb`` and ``alpha``
+    and its depth to the far plane.
+
+    Whole, with no scissor: Mesa clears a scissored rectangle by drawing a quad, with a
+    program llvmpipe compiles for each framebuffer format it meets (two JIT modules of a
+    cold start's, a few milliseconds each), where a whole clear is a fill.
+    """
     state = render_window.GetState()
     state.Push()
     try:
-        state.vtkglEnable(GL_SCISSOR_TEST)
-        state.vtkglScissor(*(int(v) for v in rect))
+        state.vtkglDisable(GL_SCISSOR_TEST)
         state.vtkglColorMask(True, True, True, True)
         state.vtkglDepthMask(True)
-        state.vtkglClearColor(0.0, 0.0, 0.0, 0.0)
+        state.vtkglClearColor(*(float(c) for c in rgb), float(alpha))
         state.vtkglClearDepth(1.0)
         state.vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
     finally:
@@ -370,7 +376,7 @@ class QuadPass:
         **floats: float,
     ) -> None:
         """Draw into ``rect`` (``(x0, y0, width, height)`` px) of ``destination``, cleared
-        first to transparent black with ``clear`` (for a program that discards).
+        whole first to transparent black with ``clear`` (for a program that discards).
 
         ``texture`` (a ``vtkTextureObject``) is bound to the uniform ``sampler``, and
         ``textures`` (sampler name to texture object) besides; ``arrays`` (name to a list
@@ -385,7 +391,7 @@ class QuadPass:
             if clear:
                 # before the program is readied: the state's Pop unbinds it
                 destination.bind_for_drawing()
-                clear_rect(self._window, rect)
+                clear_bound(self._window)
             if self._program is None:
                 self._program = cache.ReadyShaderProgram(
                     _QUAD_VERTEX_SHADER, self._fragment_shader, ""

@@ -28,7 +28,7 @@ from ..geometry.sizing import storage_size
 from . import vtk_classes as vtk
 from .actor_data import change_key, composite_matrix, matrix_to_numpy, numpy_to_matrix
 from .cube_capture import detach_props
-from .framebuffers import RenderTarget, clear_rect, saved_framebuffers
+from .framebuffers import RenderTarget, clear_bound, saved_framebuffers
 
 if TYPE_CHECKING:
     from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer, vtkRenderWindow
@@ -192,10 +192,9 @@ class ScreenCache:
         camera.Modified()
         with saved_framebuffers(window):
             target.bind_for_drawing()
-            # Two float targets cleared whole are a memset a software rasterizer pays per
-            # reflector per change; what the actor can cover is enough.
+            # sized to what the actor can cover, the targets are cleared whole
             ren.SetErase(False)
-            clear_rect(window, drawn)
+            clear_bound(window)
             ren.Render()
         self.draws += 1
         return drawn

@@ -144,3 +144,45 @@ def test_spheres_not_finite_or_around_the_apex_always_meet():
     )
     meets = cube.cone_meets_spheres((0, 0, 0), (0, 0, -1), 0.1, centres, radii)
     assert meets.tolist() == [True, True, False]
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    unit_quaternions,
+    st.integers(0, 5),
+    st.lists(st.floats(-6, 6), min_size=3, max_size=3),
+    st.lists(st.floats(0.01, 4), min_size=3, max_size=3),
+    st.floats(1.0, 1.2),
+)
+def test_a_face_meets_every_box_with_a_point_in_its_view(q, face, centre, extent, scale):
+    frame = cube.face_frames(Rotation.from_quat(q).as_matrix())[face]
+    centre, extent = np.asarray(centre), np.asarray(extent)
+    box = np.ravel(np.column_stack([centre - extent, centre + extent]))
+    meets = cube.face_meets_boxes(np.zeros(3), frame, scale, box[None])[0]
+    points = centre + extent * np.random.default_rng(0).uniform(-1, 1, (3000, 3))
+    ahead = points @ frame.forward
+    seen = (
+        (ahead > 0)
+        & (np.abs(points @ frame.right) <= scale * ahead)
+        & (np.abs(points @ frame.up) <= scale * ahead)
+    )
+    if seen.any():
+        assert meets  # a point of the box in the face's view: the face is drawn
+
+
+def test_a_face_leaves_out_boxes_behind_or_beside_it_and_keeps_those_not_finite():
+    front = cube.face_frames()[0]  # looks along +z
+    boxes = [
+        [-1, 1, -1, 1, -5, -4],  # behind
+        [5, 6, -1, 1, 1, 2],  # beyond its right side
+        [-8, 8, -8, 8, -1, -0.5],  # a floor below the apex, wide: behind
+        [-8, 8, -8, 8, -1, 0.5],  # the same reaching above it
+        [0, np.inf, 0, 1, 0, 1],
+    ]
+    assert cube.face_meets_boxes((0, 0, 0), front, 1.0, boxes).tolist() == [
+        False,
+        False,
+        False,
+        True,
+        True,
+    ]

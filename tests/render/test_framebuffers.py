@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pvenvmap.render.framebuffers import RenderTarget, clear_rect, saved_framebuffers
+from pvenvmap.render import framebuffers
+from pvenvmap.render.framebuffers import RenderTarget, clear_bound, saved_framebuffers
 
 
 def _filled(window, rgb, *, depth=True, size=(8, 4)):
@@ -43,17 +44,19 @@ def test_only_targets_alike_trade_storage(make_plotter, depth, size):
         target.release()
 
 
-def test_clearing_a_rectangle_leaves_the_rest(make_plotter):
+def test_a_bound_target_is_cleared_whole_whatever_the_scissor(make_plotter):
     pl = make_plotter()
     pl.show(auto_close=False)
     window = pl.render_window
     target = _filled(window, (1, 1, 1))
+    state = window.GetState()
     with saved_framebuffers(window):
         target.bind_for_drawing()
-        clear_rect(window, (2, 1, 3, 2))  # x0, y0 (bottom row 0), width, height
-    image = target.read_rgb()[::-1]  # row 0 at the bottom, as GL
-    cleared = np.zeros(image.shape[:2], dtype=bool)
-    cleared[1:3, 2:5] = True
-    assert (image[cleared] == 0).all()
-    assert (image[~cleared] == 255).all()
+        state.Push()
+        state.vtkglEnable(framebuffers.GL_SCISSOR_TEST)
+        state.vtkglScissor(2, 1, 3, 2)  # a VTK renderer's viewport left in the state
+        clear_bound(window, (0.0, 0.0, 1.0))
+        state.Pop()
+    image = target.read_rgb()
+    assert (image == (0, 0, 255)).all()
     target.release()
