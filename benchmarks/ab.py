@@ -38,9 +38,12 @@ def _medians(value):
 
 def compare(script: Path, other: Path, rounds: int = 4) -> dict:
     results: dict[str, list] = {"this": [], "other": []}
-    for _ in range(rounds):
-        results["this"].append(run(script, HERE))
-        results["other"].append(run(script, other))
+    trees = {"this": HERE, "other": other}
+    for k in range(rounds):
+        # which runs first alternates: the first of two fresh processes runs slower
+        # (measured: a plain cold start 5% slower first, whichever tree it is)
+        for name in ("this", "other") if k % 2 == 0 else ("other", "this"):
+            results[name].append(run(script, trees[name]))
     return {name: _medians(runs) for name, runs in results.items()}
 
 
