@@ -288,10 +288,10 @@ def cone_meets_spheres(
     return meets | (distance <= radii) | unknown
 
 
-def face_meets_boxes(
-    apex: ArrayLike, frame: FaceFrame, scale: float, bounds: ArrayLike
+def faces_meet_boxes(
+    apex: ArrayLike, frames: Sequence[FaceFrame], scale: float, bounds: ArrayLike
 ) -> np.ndarray:
-    """Whether each box can show in a face: it is not wholly outside one of the planes
+    """Whether each box can show in each face: it is not wholly outside one of the planes
     that bound the face's view (its four sides, ``scale`` wide, and the plane through
     ``apex`` across its axis).
 
@@ -301,39 +301,44 @@ def face_meets_boxes(
     Parameters
     ----------
     apex : (3,) float
-        The face camera's position.
-    frame : FaceFrame
+        The face cameras' position.
+    frames : sequence of FaceFrame
     scale : float
-        ``tan`` of the face's half field of view (:func:`fov_scale`).
+        ``tan`` of the faces' half field of view (:func:`fov_scale`).
     bounds : (n, 6) float
         VTK bounds: ``xmin, xmax, ymin, ymax, zmin, zmax`` of each box.
 
     Returns
     -------
-    (n,) bool
+    (len(frames), n) bool
 
     Examples
     --------
-    >>> from pvenvmap.geometry.cube import face_frames, face_meets_boxes
-    >>> front = face_frames()[0]  # looks along +z
-    >>> face_meets_boxes((0, 0, 0), front, 1.0, [[-1, 1, -1, 1, 4, 5], [-1, 1, -1, 1, -5, -4]])
-    array([ True, False])
+    >>> from pvenvmap.geometry.cube import face_frames, faces_meet_boxes
+    >>> front, left = face_frames()[:2]  # looking along +z and +x
+    >>> faces_meet_boxes((0, 0, 0), [front, left], 1.0, [[-1, 1, -1, 1, 4, 5]])
+    array([[ True],
+           [False]])
     """
     boxes = np.asarray(bounds, dtype=float).reshape(-1, 6)
-    corners = np.stack(np.meshgrid([0, 1], [2, 3], [4, 5], indexing="ij"), axis=-1).reshape(-1, 3)
+    points = boxes[:, _BOX_CORNERS] - np.asarray(apex, dtype=float)  # (n, 8, 3)
+    # each corner along each face's axis, right and up: (n, 8, faces)
+    axes = [np.array([getattr(f, name) for f in frames]).T for name in ("forward", "right", "up")]
     with np.errstate(invalid="ignore", over="ignore"):
-        points = boxes[:, corners] - np.asarray(apex, dtype=float)  # (n, 8, 3)
-        ahead = points @ frame.forward
-        across = points @ frame.right
-        up = points @ frame.up
+        ahead, across, up = (points @ a for a in axes)
+        reach = scale * ahead
         outside = (
             np.all(ahead < 0.0, axis=1)
-            | np.all(across > scale * ahead, axis=1)
-            | np.all(-across > scale * ahead, axis=1)
-            | np.all(up > scale * ahead, axis=1)
-            | np.all(-up > scale * ahead, axis=1)
+            | np.all(across > reach, axis=1)
+            | np.all(-across > reach, axis=1)
+            | np.all(up > reach, axis=1)
+            | np.all(-up > reach, axis=1)
         )
-    return ~outside | ~np.all(np.isfinite(boxes), axis=1)
+    return (~outside | ~np.all(np.isfinite(boxes), axis=1)[:, None]).T
+
+
+_BOX_CORNERS = np.stack(np.meshgrid([0, 1], [2, 3], [4, 5], indexing="ij"), axis=-1).reshape(-1, 3)
+"""Indices into VTK bounds of a box's eight corners."""
 
 
 def face_coordinates(directions: ArrayLike, frame: FaceFrame) -> np.ndarray:

@@ -223,14 +223,14 @@ class CubeCapture:
         whole = len(set(indices)) == len(frames) == cube.ATLAS_COLUMNS * cube.ATLAS_ROWS
         # A face that no prop can show in is the background the whole clear left
         # (sixteen mirrors' layers behind near objects: a third of their faces).
-        boxes = [_bounds(prop) for prop in props]
+        shown = cube.faces_meet_boxes(centroid, frames, scale, [_bounds(p) for p in props])
         with saved_framebuffers(self._window), virtual_window(self._window, width, height):
             self.atlas.bind_for_drawing()
             if whole:
                 clear_bound(self._window, background, alpha=1.0)
             for i in indices:
                 frame = frames[i]
-                if whole and not cube.face_meets_boxes(centroid, frame, scale, boxes).any():
+                if whole and not shown[i].any():
                     self.faces_rendered += 1
                     self.faces_empty += 1
                     continue

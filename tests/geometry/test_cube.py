@@ -158,7 +158,7 @@ def test_a_face_meets_every_box_with_a_point_in_its_view(q, face, centre, extent
     frame = cube.face_frames(Rotation.from_quat(q).as_matrix())[face]
     centre, extent = np.asarray(centre), np.asarray(extent)
     box = np.ravel(np.column_stack([centre - extent, centre + extent]))
-    meets = cube.face_meets_boxes(np.zeros(3), frame, scale, box[None])[0]
+    meets = cube.faces_meet_boxes(np.zeros(3), [frame], scale, box[None])[0, 0]
     points = centre + extent * np.random.default_rng(0).uniform(-1, 1, (3000, 3))
     ahead = points @ frame.forward
     seen = (
@@ -179,7 +179,7 @@ def test_a_face_leaves_out_boxes_behind_or_beside_it_and_keeps_those_not_finite(
         [-8, 8, -8, 8, -1, 0.5],  # the same reaching above it
         [0, np.inf, 0, 1, 0, 1],
     ]
-    assert cube.face_meets_boxes((0, 0, 0), front, 1.0, boxes).tolist() == [
+    assert cube.faces_meet_boxes((0, 0, 0), [front], 1.0, boxes)[0].tolist() == [
         False,
         False,
         False,

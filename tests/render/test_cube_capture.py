@@ -40,7 +40,9 @@ def test_faces_nothing_reaches_are_the_background_a_drawn_face_would_be(options,
     image, empty, faces = _scene(options)
     assert 0 < empty < faces
     monkeypatch.setattr(
-        cube, "face_meets_boxes", lambda apex, frame, scale, bounds: np.ones(len(bounds), bool)
+        cube,
+        "faces_meet_boxes",
+        lambda apex, frames, scale, bounds: np.ones((6, len(bounds)), bool),
     )
     every_face, none_empty, _ = _scene(options)
     assert none_empty == 0
