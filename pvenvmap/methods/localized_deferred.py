@@ -111,9 +111,9 @@ class DeferredSearch:
     render_window : vtkOpenGLRenderWindow
     """
 
-    # One window-sized pair of float textures per window, whatever its reflectors: each
-    # draws its rays and searches them before the next does (sixteen mirrors at 1920x1080
-    # would otherwise hold 1.1 GB of them).  Window address -> (target, its users).
+    # One pair of float textures per window, whatever its reflectors, as large as the
+    # largest one's rectangle on screen (ScreenCache.draw): each draws its rays and searches
+    # them before the next does.  Window address -> (target, its users).
     _shared: ClassVar[dict[str, tuple[RenderTarget, set[int]]]] = {}
 
     def __init__(self, render_window: vtkRenderWindow) -> None:
