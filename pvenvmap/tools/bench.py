@@ -370,8 +370,10 @@ def cold_start(*, repeats: int = 5) -> dict:
     for _ in tqdm(range(repeats), desc="cold starts", unit="round", file=sys.stderr):
         samples["pyvista"].append(run(imp.format("")))
         samples["pvenvmap"].append(run(imp.format(", pvenvmap")))
-        samples["plain"].append(run(first.format("")))
-        samples["reflective"].append(run(first.format(", dynamic_reflection=True")))
+        # which runs first alternates: the first of two fresh processes runs slower
+        variants = [("plain", ""), ("reflective", ", dynamic_reflection=True")]
+        for name, option in variants if len(samples["plain"]) % 2 == 0 else variants[::-1]:
+            samples[name].append(run(first.format(option)))
     med = {k: float(np.median(v)) for k, v in samples.items()}
     t = {k: np.asarray(v) for k, v in samples.items()}
     # paired within each repeat, like the frame ratios: drift cancels

@@ -9,6 +9,8 @@ reflections in the same process.  ``pvenvmap bench`` reports the default's ratio
 
 from __future__ import annotations
 
+import numpy as np
+
 from .measure import in_fresh_process
 
 SCRIPT = r"""
@@ -64,10 +66,17 @@ def run(variant: str) -> dict:
     return in_fresh_process(SCRIPT, variant)
 
 
-def ratios() -> dict:
-    """The default's headline ratios with sixteen reflectors (``pvenvmap bench``)."""
-    default, spheremap = run("default"), run("spheremap")
+def ratios(*, pairs: int = 3) -> dict:
+    """The default's headline ratios with sixteen reflectors (``pvenvmap bench``): medians
+    over ``pairs`` pairs of fresh processes, which of the two runs first alternating (the
+    first of two runs slower, whichever it is)."""
+    first, drag = [], []
+    for k in range(pairs):
+        order = ("default", "spheremap") if k % 2 == 0 else ("spheremap", "default")
+        runs = {variant: run(variant) for variant in order}
+        first.append(runs["default"]["first_frame"] / runs["spheremap"]["first_frame"])
+        drag.append(runs["default"]["drag"])
     return {
-        "default_16_first_frame_over_spheremap": default["first_frame"] / spheremap["first_frame"],
-        "default_16_drag_over_plain": default["drag"],
+        "default_16_first_frame_over_spheremap": float(np.median(first)),
+        "default_16_drag_over_plain": float(np.median(drag)),
     }
