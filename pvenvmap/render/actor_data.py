@@ -481,15 +481,29 @@ def _world_triangles(actor: vtkActor) -> pv.PolyData | None:
         return None
     # A deep copy: filters fed the data set itself, or a shallow copy of it sharing its
     # arrays, touch its modification time (and so would recapture every map showing it).
+    from . import vtk_classes as vtk
+
     source = data.NewInstance()
     source.DeepCopy(data)
-    surface = pv.wrap(source)
-    if not isinstance(surface, pv.PolyData):
-        surface = surface.extract_surface(algorithm="dataset_surface")
-    surface = surface.triangulate()  # strips too
-    if surface.n_cells == 0:
+    # VTK's filters themselves, not PyVista's wrappers of them: a third of the time
+    # (sixteen mirrors build 18 of these on their first frame)
+    if not source.IsA("vtkPolyData"):
+        outer = vtk.vtkDataSetSurfaceFilter()
+        outer.SetInputData(source)
+        outer.Update()
+        source = outer.GetOutput()
+    triangles = vtk.vtkTriangleFilter()  # strips too
+    triangles.PassVertsOff()
+    triangles.PassLinesOff()
+    triangles.SetInputData(source)
+    triangles.Update()
+    out = triangles.GetOutput()
+    if out.GetNumberOfCells() == 0:
         return None
-    return _in_world(pv.PolyData(surface.points, faces=surface.faces), actor)
+    surface = vtk.vtkPolyData()  # points and triangles, none of the data's arrays
+    surface.SetPoints(out.GetPoints())
+    surface.SetPolys(out.GetPolys())
+    return _in_world(pv.wrap(surface), actor)
 
 
 def far_side_actor(actor: vtkActor) -> vtkActor | None:

@@ -7,7 +7,8 @@
 from vtkmodules.vtkCommonCore import VTK_FLOAT, VTK_UNSIGNED_CHAR, reference, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkCellLocator, vtkImageData, vtkPolyData
 from vtkmodules.vtkCommonMath import vtkMatrix4x4
-from vtkmodules.vtkFiltersCore import vtkQuadricClustering
+from vtkmodules.vtkFiltersCore import vtkQuadricClustering, vtkTriangleFilter
+from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkRenderingCore import (
     VTK_FLAT,
     VTK_SCALAR_MODE_USE_CELL_DATA,
@@ -42,6 +43,7 @@ __all__ = [
     "vtkActor",
     "vtkCellArray",
     "vtkCellLocator",
+    "vtkDataSetSurfaceFilter",
     "vtkImageData",
     "vtkLight",
     "vtkMatrix4x4",
@@ -58,4 +60,5 @@ __all__ = [
     "vtkSkybox",
     "vtkTexture",
     "vtkTextureObject",
+    "vtkTriangleFilter",
 ]
