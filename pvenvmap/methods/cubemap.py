@@ -6,6 +6,7 @@ no recapture; the lookup rotates the eye-space reflection into the world.
 
 from __future__ import annotations
 
+import functools
 from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
@@ -34,6 +35,13 @@ def _vec3_array(name: str, vectors: ArrayLike) -> str:
     return f"const vec3 {name}[6] = vec3[6]({items});"
 
 
+@functools.cache
+def _default_cube_lookup_glsl() -> str:
+    # made once: every program a reflector switches to includes it (sixteen mirrors
+    # install 64 programs on their first frame, 0.12 ms each to generate)
+    return cube_lookup_glsl(cube.face_frames())
+
+
 def cube_lookup_glsl(frames: Sequence[FaceFrame] | None = None) -> str:
     """GLSL functions that look a direction up in the 2x3 atlas.
 
@@ -47,7 +55,8 @@ def cube_lookup_glsl(frames: Sequence[FaceFrame] | None = None) -> str:
     shader and the numpy reference (:func:`pvenvmap.geometry.cube.direction_to_atlas`)
     share one definition of the faces.
     """
-    frames = cube.face_frames() if frames is None else frames
+    if frames is None:
+        return _default_cube_lookup_glsl()
     forwards = np.array([f.forward for f in frames])
     slot = {}
     for i, f in enumerate(forwards):
