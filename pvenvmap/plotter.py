@@ -224,6 +224,7 @@ class Reflections:
             # It may have changed itself (a method switch): those after it read it anew,
             # as those before it read it as it was, which is what each read without sharing.
             prop_keys.pop(reflection.actor.__this__, None)
+            prop_keys.pop(("depth", reflection.actor.__this__), None)
         if len(mine) > 1:
             # A capture turned the others' lookups to its face cameras; turn
             # them back to the main camera for the frame itself.

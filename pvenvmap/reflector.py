@@ -341,8 +341,9 @@ class DynamicReflection:
             The other reflections in the same renderer; they show in this
             one's capture, and their lookups are turned to each capture camera.
         prop_keys : dict, optional
-            The frame's ``actor_data.redraw_key`` of each prop, by address, shared by the
-            renderer's reflections (each would otherwise compute every prop's again).
+            The frame's ``actor_data.redraw_key`` and ``shape_keys.depth_key`` of each
+            prop, by address, shared by the renderer's reflections (each would otherwise
+            compute every prop's again).
             Filled here as needed.
         budget : pvenvmap.budget.FaceBudget, optional
             The faces the window's reflections may still capture this frame (an
@@ -393,7 +394,7 @@ class DynamicReflection:
             self.bounce = 0 if wanted else due
             self._seen_maps = bounces.seen_maps(self._others)
         if self._pending_views:
-            self._capture_some(props, lights, face_size, budget)
+            self._capture_some(props, lights, face_size, budget, prop_keys)
         self.face_view(eye_to_world)
 
     def _check_points(self, data: vtkDataSet) -> None:
@@ -412,6 +413,7 @@ class DynamicReflection:
         lights: Sequence[vtkLight],
         face_size: int,
         budget: FaceBudget | None = None,
+        prop_keys: dict | None = None,
     ) -> None:
         # Time slicing spreads the updates of a map that is already shown;
         # until the first one is complete there is none to show.
@@ -434,7 +436,7 @@ class DynamicReflection:
         # The depths of a map whose views were captured over several frames are one
         # scene's only if every one of them saw the same geometry (colours aside).
         geometry = (
-            shape_keys.depth_keys(props),
+            shape_keys.depth_keys(props, prop_keys),
             tuple(p.__this__ for p in self._drawn[0]),  # a prop or its proxy
             self._drawn_key[1:],
             np.asarray(self._pending_frame, dtype=float).tobytes(),

@@ -120,6 +120,17 @@ def depth_key(prop: vtkProp3D) -> tuple:
     )
 
 
-def depth_keys(props: Sequence[vtkProp3D]) -> tuple:
-    """:func:`depth_key` of each of ``props``."""
-    return tuple(depth_key(p) for p in props)
+def depth_keys(props: Sequence[vtkProp3D], shared: dict | None = None) -> tuple:
+    """:func:`depth_key` of each of ``props``; ``shared``: keys already made this frame
+    (under ``("depth", address)``, beside :func:`~.actor_data.redraw_keys`'), to reuse and
+    add to (sixteen mirrors made 272 a frame, each of 17 props sixteen times)."""
+    if shared is None:
+        return tuple(depth_key(p) for p in props)
+    out = []
+    for prop in props:
+        address = ("depth", prop.__this__)
+        key = shared.get(address)
+        if key is None:
+            key = shared[address] = depth_key(prop)
+        out.append(key)
+    return tuple(out)
