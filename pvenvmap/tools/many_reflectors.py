@@ -19,7 +19,6 @@ os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 import numpy as np
 import pyvista as pv
 import pvenvmap
-from pvenvmap.tools.measure import frame_seconds
 warnings.simplefilter("ignore", pvenvmap.ReflectionAccuracyWarning)
 variant = sys.argv[1]
 options = {"plain": False, "default": True}.get(variant, {"method": variant})
@@ -39,6 +38,9 @@ pl = scene(options)
 start = time.perf_counter()
 pl.screenshot()
 first = time.perf_counter() - start
+# imported after the first frame, which is a user's script's: with scipy and trimesh loaded
+# (what measure imports) sixteen mirrors' first frame took about a quarter longer
+from pvenvmap.tools.measure import frame_seconds
 plain = scene(False)
 plain.screenshot()
 out = {"first_frame": first}
