@@ -164,6 +164,28 @@ def bench_table(data) -> str:
             "<= 0.2",
         ),
         ("first_frame_ratio", "first reflective frame / first plain frame", "<= 1.5"),
+        (
+            "localized_update_over_cubemap",
+            "`localized`'s live update frame / the cube map's",
+            "<= 1.3",
+        ),
+        (
+            "default_still_over_plain",
+            "the default's still frame / plain (`pvenvmap demo`'s scene)",
+            "<= 1.1",
+        ),
+        ("default_drag_over_plain", "the default's frame during a drag / plain", "<= 1.3"),
+        (
+            "default_orbit_over_spheremap",
+            "the default's scripted orbit frame / `spheremap`'s",
+            "<= 1.5",
+        ),
+        (
+            "default_16_first_frame_over_spheremap",
+            "first frame of 16 default mirrors / 16 `spheremap` ones",
+            "<= 2",
+        ),
+        ("default_16_drag_over_plain", "16 default mirrors, a drag's frame / plain", "<= 2"),
     ]
     cold = data.get("cold", {})
     interval = data.get("ci95", {})
