@@ -22,7 +22,7 @@ from pyvista.plotting.renderer import Renderer
 from . import budget, diagnostics, interaction
 from .options import ReflectionOptions, parse_options
 from .reflector import DynamicReflection
-from .render.actor_data import eye_to_world, surface_problem
+from .render.actor_data import drop_frame_keys, eye_to_world, surface_problem
 
 if TYPE_CHECKING:
     from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderer
@@ -223,8 +223,7 @@ class Reflections:
             )
             # It may have changed itself (a method switch): those after it read it anew,
             # as those before it read it as it was, which is what each read without sharing.
-            prop_keys.pop(reflection.actor.__this__, None)
-            prop_keys.pop(("depth", reflection.actor.__this__), None)
+            drop_frame_keys(prop_keys, reflection.actor)
         if len(mine) > 1:
             # A capture turned the others' lookups to its face cameras; turn
             # them back to the main camera for the frame itself.

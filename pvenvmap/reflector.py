@@ -110,7 +110,7 @@ class DynamicReflection:
         # again whenever its shape changes; "auto" needs its answer first.
         self.checks.check_shape_if_changed(data, warn=False)
         props = self._scene_props()
-        self._props_state = actor_data.redraw_keys(props)  # the frame's, shared by every key
+        self._props_state = actor_data.frame_keys(props, actor_data.redraw_key)  # every key's
         method_class = methods.get(self._choose(data, props))
         method_class.check(actor, data, options)
         self.method: Method = self._install(method_class, data)
@@ -342,8 +342,8 @@ class DynamicReflection:
             one's capture, and their lookups are turned to each capture camera.
         prop_keys : dict, optional
             The frame's ``actor_data.redraw_key`` and ``shape_keys.depth_key`` of each
-            prop, by address, shared by the renderer's reflections (each would otherwise
-            compute every prop's again).
+            prop (``actor_data.frame_keys``), shared by the renderer's reflections (each
+            would otherwise compute every prop's again).
             Filled here as needed.
         budget : pvenvmap.budget.FaceBudget, optional
             The faces the window's reflections may still capture this frame (an
@@ -363,7 +363,7 @@ class DynamicReflection:
             return
         self._check_points(data)
         props = self._scene_props()
-        self._props_state = actor_data.redraw_keys(props, prop_keys)
+        self._props_state = actor_data.frame_keys(props, actor_data.redraw_key, prop_keys)
         self._switch_method_if_chosen(data, props)
         self.method.update_shading(data)  # again: a method just switched to; a failure stops
         face_size = self.next_face_size()
@@ -436,7 +436,7 @@ class DynamicReflection:
         # The depths of a map whose views were captured over several frames are one
         # scene's only if every one of them saw the same geometry (colours aside).
         geometry = (
-            shape_keys.depth_keys(props, prop_keys),
+            actor_data.frame_keys(props, shape_keys.depth_key, prop_keys),
             tuple(p.__this__ for p in self._drawn[0]),  # a prop or its proxy
             self._drawn_key[1:],
             np.asarray(self._pending_frame, dtype=float).tobytes(),

@@ -366,11 +366,9 @@ def storage_size(
     ((64, 64), (512, 512))
     """
     width, height = (max(int(v), 1) for v in needed)
-    if width <= held[0] and height <= held[1]:
-        if not shrink or 4 * width * height >= held[0] * held[1]:
-            return (int(held[0]), int(held[1]))
-        return (-(-width // step) * step, -(-height // step) * step)
-    return (
-        max(-(-width // step) * step, int(held[0]) if not shrink else 0),
-        max(-(-height // step) * step, int(held[1]) if not shrink else 0),
-    )
+    held = (int(held[0]), int(held[1]))
+    fits = width <= held[0] and height <= held[1]
+    if fits and (not shrink or 4 * width * height >= held[0] * held[1]):
+        return held
+    fit = (-(-width // step) * step, -(-height // step) * step)
+    return fit if shrink else (max(fit[0], held[0]), max(fit[1], held[1]))

@@ -65,7 +65,6 @@ BACK_DISTANCE_TEXTURE = "pvenvmapBackDistance"
 SHELL_DISTANCE_TEXTURE = "pvenvmapShellDistance"
 # pvenvmapScale, the first of FLOATS, is the shaded methods' own uniform.
 _UNIFORMS = ("pvenvmapEyeOrigin", *FLOATS[1:], screen_cache.RECT_UNIFORM)
-SCREEN_RECT = screen_cache.RECT_UNIFORM
 
 _SEARCH = f"""
   vec3 pvenvmapEnvColour = pvenvmapLocalized({", ".join(SAMPLERS)},
@@ -357,7 +356,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
     def _set_screen_rect(self, rect: tuple[int, int, int, int]) -> None:
         """Which window pixels the screen cache's texels hold, from its texel (0, 0) on."""
         uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
-        uniforms.SetUniform4f(SCREEN_RECT, [float(v) for v in rect])
+        uniforms.SetUniform4f(screen_cache.RECT_UNIFORM, [float(v) for v in rect])
 
     def _screen_rect(self) -> tuple[int, int, int, int]:
         """The window pixels the reflector can cover (all of the renderer's in a tiled

@@ -394,19 +394,28 @@ def placement_key(prop: vtkActor) -> tuple:
     )
 
 
-def redraw_keys(props: Sequence[vtkProp3D], shared: dict | None = None) -> tuple:
-    """:func:`redraw_key` of each of ``props``; ``shared``: keys already made this frame, by
-    prop address, to reuse and add to."""
+def frame_keys(props: Sequence[vtkProp3D], key, shared: dict | None = None) -> tuple:
+    """``key(prop)`` of each of ``props`` (:func:`redraw_key`,
+    :func:`~pvenvmap.render.shape_keys.depth_key`); ``shared``: the keys already made this
+    frame, by ``(key, prop address)``, to reuse and add to (a renderer's reflections share
+    one: sixteen mirrors would each make every prop's again)."""
     if shared is None:
-        return tuple(redraw_key(p) for p in props)
+        return tuple(key(p) for p in props)
     out = []
     for prop in props:
-        address = prop.__this__
-        key = shared.get(address)
-        if key is None:
-            key = shared[address] = redraw_key(prop)
-        out.append(key)
+        slot = (key, prop.__this__)
+        made = shared.get(slot)
+        if made is None:
+            made = shared[slot] = key(prop)
+        out.append(made)
     return tuple(out)
+
+
+def drop_frame_keys(shared: dict, prop: vtkProp3D) -> None:
+    """Forget ``prop``'s keys in ``shared`` (:func:`frame_keys`): it changed itself."""
+    address = prop.__this__
+    for slot in [slot for slot in shared if slot[1] == address]:
+        del shared[slot]
 
 
 def _skybox_key(skybox) -> tuple:

@@ -190,17 +190,11 @@ class RenderTarget:
         return True
 
     def clear(self, rgb: ArrayLike) -> None:
-        """Fill the colour attachment with ``rgb`` (floats in [0, 1])."""
-        with saved_framebuffers(self._window) as state:
-            state.Push()
-            try:
-                state.vtkglDisable(GL_SCISSOR_TEST)
-                self.bind_for_drawing()
-                state.vtkglViewport(0, 0, *self.size)
-                state.vtkglClearColor(*(float(c) for c in rgb), 1.0)
-                state.vtkglClear(GL_COLOR_BUFFER_BIT)
-            finally:
-                state.Pop()
+        """Fill the colour attachments with ``rgb`` (floats in [0, 1]), alpha 1, and the
+        depth, if any, with the far plane (:func:`clear_bound`)."""
+        with saved_framebuffers(self._window):
+            self.bind_for_drawing()
+            clear_bound(self._window, rgb, alpha=1.0)
 
     def bind_for_drawing(self) -> None:
         """Make this the draw and the read framebuffer (callers push/pop the bindings).

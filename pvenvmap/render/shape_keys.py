@@ -14,8 +14,6 @@ from vtkmodules.vtkCommonCore import vtkObject
 from . import actor_data
 
 if TYPE_CHECKING:
-    from collections.abc import Sequence
-
     from vtkmodules.vtkRenderingCore import vtkProp3D
 
 
@@ -118,19 +116,3 @@ def depth_key(prop: vtkProp3D) -> tuple:
         actor_data.address(data),
         geometry_stamp(data),
     )
-
-
-def depth_keys(props: Sequence[vtkProp3D], shared: dict | None = None) -> tuple:
-    """:func:`depth_key` of each of ``props``; ``shared``: keys already made this frame
-    (under ``("depth", address)``, beside :func:`~.actor_data.redraw_keys`'), to reuse and
-    add to (sixteen mirrors made 272 a frame, each of 17 props sixteen times)."""
-    if shared is None:
-        return tuple(depth_key(p) for p in props)
-    out = []
-    for prop in props:
-        address = ("depth", prop.__this__)
-        key = shared.get(address)
-        if key is None:
-            key = shared[address] = depth_key(prop)
-        out.append(key)
-    return tuple(out)
