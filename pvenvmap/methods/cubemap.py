@@ -13,7 +13,7 @@ import numpy as np
 
 from ..geometry import cube
 from ..render import surface_shader
-from ..render.framebuffers import QuadCopier, RenderTarget
+from ..render.framebuffers import RenderTarget
 from .base import CaptureJob
 from .cube_faces import CubeFacesMethod
 from .registry import register
@@ -144,7 +144,9 @@ class CubeMapMethod(ShadedMethod, CubeFacesMethod):
         # time-sliced update never shows half old, half new faces.  It has a depth
         # buffer, as the atlas has, for the two to trade.
         self.map_target = RenderTarget(self.window)
-        self._copier = QuadCopier(self.window)
+        # A rough material's map is the atlas convolved (into the map shown): the finished
+        # atlas itself, its depths with it, is kept here while the next capture draws.
+        self._convolved_atlas = RenderTarget(self.window)
 
     @classmethod
     def lookup(cls, variant: ShaderVariant):
@@ -175,20 +177,21 @@ class CubeMapMethod(ShadedMethod, CubeFacesMethod):
 
     @property
     def finished_atlas(self) -> RenderTarget:
-        # the capture's own atlas traded places with the map shown (finish)
-        return self.capture.atlas if self.material.glossy else self.map_target
+        # the capture's own atlas traded places with the map shown, or the one kept (finish)
+        return self._convolved_atlas if self.material.glossy else self.map_target
 
     def finish(self, job: CaptureJob) -> None:
+        # The finished atlas becomes the map shown (or what a rough material's map is
+        # convolved from), and that one the next capture's atlas: views captured over
+        # several frames fill it unseen.
         atlas = self.capture.atlas
         self.map_target.ensure_size(*atlas.size)
-        if not self.material.glossy:  # else convolved straight into the map shown
-            # The finished atlas becomes the map shown, and the map shown the next
-            # capture's atlas (views captured over several frames fill it unseen).
-            atlas.exchange(self.map_target)
-            atlas = self.map_target
-        self.shown_atlas(atlas, self.capture.scale, destination=self.map_target)
+        finished = self.finished_atlas
+        finished.ensure_size(*atlas.size)
+        atlas.exchange(finished)
+        self.shown_atlas(finished, self.capture.scale, destination=self.map_target)
 
     def release(self) -> None:
         super().release()
         self.map_target.release()
-        self._copier.release()
+        self._convolved_atlas.release()

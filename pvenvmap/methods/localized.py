@@ -4,7 +4,7 @@ An environment map answers "what lies in direction r" as seen from the
 capture point; a mirror's fragment needs "what does the ray from *this
 surface point* along r hit".  After Szirmay-Kalos et al. (2005, "Approximate
 ray-tracing on the GPU with distance impostors") and GPU Gems 3, chapter 17,
-the capture also keeps each texel's depth (:mod:`pvenvmap.render.distance_pass`),
+the capture's depth buffer is kept as each texel's distance (:mod:`pvenvmap.render.depth_maps`),
 and each fragment follows its reflected ray from its own position through
 that distance map:
 
@@ -40,7 +40,7 @@ from ..render.actor_data import (
     touch_lights,
 )
 from ..render.cube_capture import CubeCapture
-from ..render.distance_pass import DECODE_GLSL, DistancePass
+from ..render.depth_maps import DEPTH_GLSL, DepthMap
 from ..render.framebuffers import RenderTarget
 from ..render.screen_cache import ScreenCache
 from .base import CaptureJob
@@ -97,21 +97,19 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
 
     def __init__(self, renderer: vtkRenderer, actor: vtkActor, options: ReflectionOptions) -> None:
         super().__init__(renderer, actor, options)
-        self.distance = DistancePass(self.window)
+        self.distance = DepthMap(self.window)
         # The reflector's own surface seen from its centre: a second layer,
         # captured only while it is concave (it sees itself).
         self.self_capture = CubeCapture(self.window)
-        self.self_map = RenderTarget(self.window, depth=False)
-        self.self_distance = DistancePass(self.window)
+        self.self_map = RenderTarget(self.window)  # trades storage with its capture's atlas
+        self.self_distance = DepthMap(self.window)
         self.self_layer = False
         self._self_key = None  # what the self layer was captured for
         self._self_job: CaptureJob | None = None  # the capture it was made in
         self._view: tuple | None = None  # the last face_view's arguments
         self._init_layers_behind()
         self._layers = (False, BACK_NONE)  # the layers the installed shader searches
-        self._far = 1.0
-        self._self_far = 1.0
-        # geometry keys (CaptureJob.geometry_key) the distance maps were made for
+        # the geometry key (CaptureJob.geometry_key) of the capture the depths are from
         self._distance_key = None
         self._centre = np.zeros(3)
         self._radius = 1.0
@@ -185,7 +183,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
             (
                 "fragment",
                 "//VTK::Light::Dec",
-                "//VTK::Light::Dec\n" + layers + cube_lookup_glsl() + DECODE_GLSL + SEARCH_GLSL,
+                "//VTK::Light::Dec\n" + layers + cube_lookup_glsl() + DEPTH_GLSL + SEARCH_GLSL,
             ),
             (
                 "fragment",
@@ -201,12 +199,12 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
     def install(self, data: vtkDataSet) -> None:
         super().install(data)
         prop = self.actor.GetProperty()
-        prop.SetTexture(DISTANCE_TEXTURE, self.distance.target.texture)
+        prop.SetTexture(DISTANCE_TEXTURE, self.distance.texture)
         prop.SetTexture(SELF_TEXTURE, self.self_map.texture)
-        prop.SetTexture(SELF_DISTANCE_TEXTURE, self.self_distance.target.texture)
+        prop.SetTexture(SELF_DISTANCE_TEXTURE, self.self_distance.texture)
         prop.SetTexture(BACK_TEXTURE, self.back_map.texture)
-        prop.SetTexture(BACK_DISTANCE_TEXTURE, self.back_distance.target.texture)
-        prop.SetTexture(SHELL_DISTANCE_TEXTURE, self.shell_distance.target.texture)
+        prop.SetTexture(BACK_DISTANCE_TEXTURE, self.back_distance.texture)
+        prop.SetTexture(SHELL_DISTANCE_TEXTURE, self.shell_distance.texture)
         # VTK declares a custom uniform only once it has a value.
         self._set_search_uniforms(np.zeros(3))
         self._set_search_floats()
@@ -216,27 +214,18 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
     def prepare(self, background) -> None:
         super().prepare(background)
         self.screen.prepare()
-        for target in (
-            self.distance.target,
-            self.self_distance.target,
-            self.self_map,
-            self.back_distance.target,
-            self.back_map,
-            self.shell_distance.target,
-        ):
+        for depths in (self.distance, self.self_distance, self.back_distance, self.shell_distance):
+            if depths.target is None:
+                depths.show_nothing()
+        for target in (self.self_map, self.back_map):
             if target.size == (0, 0):
                 target.ensure_size(1, 1)
-                target.clear((1.0, 1.0, 1.0))  # the sentinel: nothing captured
+                target.clear((1.0, 1.0, 1.0))
 
     def finish(self, job: CaptureJob) -> None:
         super().finish(job)
-        near, far = job.clip
-        # A recapture for the lights alone (a scripted orbit under camera lights) holds
-        # the same depths: the distance map made from them last time still holds.
-        if job.geometry_key is None or job.geometry_key != self._distance_key:
-            self.distance.run(self.finished_atlas, near, far)
-            self._distance_key = job.geometry_key
-        self._far = float(far)
+        self.distance.show(self.finished_atlas, *job.clip)
+        self._distance_key = job.geometry_key
         self._centre = np.asarray(job.centroid, dtype=float)
         self._radius = self._current_radius()
         self._set_search_floats()  # the self layer's start offset follows the radius
@@ -439,9 +428,8 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
                 self.face_view(view[0], parallel=view[1], eye_position=view[2])
         atlas = self.self_capture.atlas
         self.self_map.ensure_size(*atlas.size)
-        self._copier.copy(atlas, self.self_map, (0, 0, *atlas.size))
-        self.self_distance.run(atlas, *clip)
-        self._self_far = float(clip[1])
+        atlas.exchange(self.self_map)  # the normals and depths shown, without a copy
+        self.self_distance.show(self.self_map, *clip)
 
     def face_view(
         self, eye_to_map: np.ndarray, *, parallel: bool, eye_position: np.ndarray
@@ -452,15 +440,15 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
 
     def _search_floats(self) -> tuple[float, ...]:
         """The search's float uniforms, in :data:`~.localized_deferred.FLOATS`' order."""
+        layers = (self.distance, self.self_distance, self.back_distance, self.shell_distance)
         return (
             float(self.lookup_scale),
-            self._far,
+            self.distance.far,
             # Half the linear steps fall within two reflector radii of the surface.
             2.0 * self._radius,
             1e-4 * self._radius,
-            self._self_far,
-            self._back_far,
-            self._shell_far,
+            *(depths.far for depths in layers[1:]),
+            *(depths.near for depths in layers),
         )
 
     def _set_search_uniforms(self, eye_origin: np.ndarray) -> None:
@@ -478,8 +466,8 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
 
     def images(self) -> dict[str, np.ndarray]:
         out = super().images()
-        if self.distance.target.size not in ((0, 0), (1, 1)):
-            out["distance"] = self.distance.target.read_rgb()
+        if self.distance.target is not None and self.distance.target.size != (1, 1):
+            out["distance"] = self.distance.image()
         if self.self_layer and self.self_map.size != (1, 1):
             out["self_normals"] = self.self_map.read_rgb()
         if self.back_layer and self.back_map.size != (1, 1):

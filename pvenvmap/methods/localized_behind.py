@@ -20,7 +20,7 @@ from ..geometry.sizing import clipping_range
 from ..render import surface_shader
 from ..render.actor_data import change_key, far_side_actor, redraw_key, surface_distance
 from ..render.cube_capture import CubeCapture
-from ..render.distance_pass import DistancePass
+from ..render.depth_maps import DepthMap
 from ..render.framebuffers import RenderTarget
 from ..render.proxies import ProxyCache
 from .localized_glsl import BACK_NONE, BACK_OBJECTS, BACK_SKY
@@ -49,17 +49,15 @@ class LayersBehindNearObjects:
         # The scene without the objects near the reflector, coarser: what they hide.
         self.back_capture = CubeCapture(self.window)
         self.back_map = RenderTarget(self.window)  # trades storage with its capture's atlas
-        self.back_distance = DistancePass(self.window)
+        self.back_distance = DepthMap(self.window)
         self.shell_capture = CubeCapture(self.window)
-        self.shell_distance = DistancePass(self.window)
+        self.shell_distance = DepthMap(self.window)
         self.back_layer = BACK_NONE
-        self._back_far = 1.0
-        self._shell_far = 1.0
         # id(actor) -> (actor, its far-side stand-in or None, the change key it was made at)
         self._far_sides: dict[int, tuple] = {}
         self._back_proxies = ProxyCache()  # the background drawn at its own, coarser detail
         self._distances: dict[int, tuple] = {}  # id(prop) -> (prop, change key, distance)
-        # "back"/"shell" -> (what it shows, what its depths show, far plane), as keys
+        # "back"/"shell" -> (what it shows, what its depths show), as keys
         self._layer_keys: dict[str, tuple] = {}
 
     def _capture_background(self, job: CaptureJob) -> None:
@@ -100,27 +98,24 @@ class LayersBehindNearObjects:
         size = max(job.face_size // BACK_DIVISOR, 16)
         if self.options.decimate:
             far = self._back_proxies.select(far, job.centroid, size)
-        # (name, props, capture, distance map, before each face, whether only its depths
-        # are used: then a recapture for the lights alone has nothing to draw)
+        # (name, props, capture, depths, before each face, whether only its depths are
+        # used: then a recapture for the lights alone has nothing to draw)
         layers = (
             ("back", far, self.back_capture, self.back_distance, job.before_view, False),
             # stand-ins only: no other reflector's lookup to turn to the face cameras
             ("shell", shells, self.shell_capture, self.shell_distance, None, True),
         )
-        fars, drawn = [], set()
-        for name, props, capture, distance, before_face, depths_only in layers:
+        for name, props, capture, depths, before_face, depths_only in layers:
             if not props:
                 # Nothing to draw: no depths, and a capture renderer's background is one
                 # colour (what lies behind the objects comes as props: the backdrop's
                 # skybox), so the background layer is that colour in every direction,
                 # one texel of it, which the search's lookups all read.
-                distance.target.ensure_size(1, 1)
-                distance.target.clear((1.0, 1.0, 1.0))
+                depths.show_nothing()
                 if not depths_only:
                     self.back_map.ensure_size(1, 1)
                     self.back_map.clear(job.background)
                 self._layer_keys.pop(name, None)
-                fars.append(1.0)
                 continue
             # What the layer's depths depend on: the scene's geometry (the job's key)
             # and which props it draws, at its size.  Colours no light changes (a
@@ -133,9 +128,7 @@ class LayersBehindNearObjects:
                     key = (*depth, tuple(job.background), tuple(redraw_key(p) for p in props))
             kept = self._layer_keys.get(name)
             if kept_whole and key is not None and kept is not None and kept[0] == key:
-                fars.append(kept[2])  # the same picture: nothing to draw
-                continue
-            drawn.add(name)
+                continue  # the same picture: nothing to draw
             clip = clipping_range(job.centroid, [p.GetBounds() for p in props], scale=scale)
             capture.capture(
                 props=props,
@@ -149,15 +142,13 @@ class LayersBehindNearObjects:
                 before_face=before_face,
                 environment=job.environment,
             )
-            if depth is None or kept is None or kept[1] != depth:
-                distance.run(capture.atlas, *clip)  # new colours alone keep the depths
-            self._layer_keys[name] = (key, depth, float(clip[1]))
-            fars.append(float(clip[1]))
-        self._back_far, self._shell_far = fars
-        if "back" in drawn:
-            atlas = self.back_capture.atlas
-            self.back_map.ensure_size(*atlas.size)
-            atlas.exchange(self.back_map)  # the colours shown, without a copy
+            held = capture.atlas
+            if name == "back":
+                self.back_map.ensure_size(*held.size)
+                held.exchange(self.back_map)  # the colours and depths shown, without a copy
+                held = self.back_map
+            depths.show(held, *clip)
+            self._layer_keys[name] = (key, depth)
 
     def _surface_distance(self, prop, centroid: np.ndarray) -> float:
         """:func:`surface_distance`, kept while the prop, its data and the centroid stay."""

@@ -23,7 +23,7 @@ from __future__ import annotations
 import weakref
 from typing import TYPE_CHECKING, ClassVar
 
-from ..render.distance_pass import DECODE_GLSL
+from ..render.depth_maps import DEPTH_GLSL
 from ..render.framebuffers import QuadPass, RenderTarget
 from .cubemap import cube_lookup_glsl
 from .localized_glsl import SEARCH_GLSL
@@ -56,6 +56,10 @@ FLOATS = (
     "pvenvmapSelfFar",
     "pvenvmapBackFar",
     "pvenvmapShellFar",
+    "pvenvmapNear",
+    "pvenvmapSelfNear",
+    "pvenvmapBackNear",
+    "pvenvmapShellNear",
 )
 """The search's float uniforms (the surface's program has them as custom uniforms)."""
 
@@ -77,7 +81,7 @@ uniform sampler2D pvenvmapRayDirections;
 #define PVENVMAP_BACK_LAYER {int(back_layer)}
 #define PVENVMAP_RECORD_HITS 1
 {cube_lookup_glsl()}
-{DECODE_GLSL}
+{DEPTH_GLSL}
 {SEARCH_GLSL}
 void main()
 {{

@@ -84,16 +84,17 @@ vec3 pvenvmapSharp(sampler2D colours, int layer, vec2 uv)
   vec2 f = clamp((p - cell - 0.5) * {SHARPNESS} + 0.5, 0.0, 1.0);
   return pvenvmapFetch(colours, layer, (cell + f + 0.5) / size);
 }}
-float pvenvmapGap(sampler2D distances, float far, vec3 x, out vec2 uv)
+float pvenvmapGap(sampler2D distances, float near, float far, vec3 x, out vec2 uv)
 {{
   // how far x lies beyond the captured surface along its face's axis (< 0: in front)
   float depth = pvenvmapFaceDepthUV(x, uv);
-  float stored = pvenvmapDecodeDepth(texture(distances, uv).rgb);
-  if (stored >= 0.99999) return -1e30;  // nothing captured there: the background
-  return depth - stored * far;
+  float stored = pvenvmapEyeDepth(texture(distances, uv).r, near, far);
+  if (stored > 1e29) return -1e30;  // nothing captured there: the background
+  return depth - stored;
 }}
-float pvenvmapRefine(sampler2D distances, float far, vec3 origin, vec3 r, float lo, float hi,
-                     float gapLo, float gapHi, out float gapMid, out float beyond)
+float pvenvmapRefine(sampler2D distances, float near, float far, vec3 origin, vec3 r,
+                     float lo, float hi, float gapLo, float gapHi, out float gapMid,
+                     out float beyond)
 {{
   // Secant steps between a point in front of a layer and one behind it, kept
   // bracketed (regula falsi) with the Illinois rule: an end kept twice running has its
@@ -105,7 +106,7 @@ float pvenvmapRefine(sampler2D distances, float far, vec3 origin, vec3 r, float 
   for (int k = 0; k < {SECANT_STEPS}; ++k)
   {{
     mid = lo + (hi - lo) * gapLo / (gapLo - gapHi);
-    gapMid = pvenvmapGap(distances, far, origin + mid * r, uv);
+    gapMid = pvenvmapGap(distances, near, far, origin + mid * r, uv);
     if (gapMid < 0.0)
     {{
       lo = mid; gapLo = gapMid;
@@ -137,8 +138,9 @@ bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D bac
   {{
     float s = 0.995 * float(i) / {float(BACK_STEPS)};
     vec3 x = origin + 0.5 * pvenvmapSearch * s / (1.0 - s) * r;
-    float shell = pvenvmapGap(shellDistances, pvenvmapShellFar, x, uv);
-    if (shell > -1e29 && shell < 0.0 && pvenvmapGap(distances, pvenvmapFar, x, uv) >= 0.0)
+    float shell = pvenvmapGap(shellDistances, pvenvmapShellNear, pvenvmapShellFar, x, uv);
+    if (shell > -1e29 && shell < 0.0
+        && pvenvmapGap(distances, pvenvmapNear, pvenvmapFar, x, uv) >= 0.0)
     {{
       return false;  // inside a near object: its hidden side
     }}
@@ -147,7 +149,7 @@ bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D bac
   return true;
 #else
   float previousT = 0.0;
-  float previousGap = pvenvmapGap(backDistances, pvenvmapBackFar, origin, uv);
+  float previousGap = pvenvmapGap(backDistances, pvenvmapBackNear, pvenvmapBackFar, origin, uv);
   if (previousGap >= 0.0) return false;
   for (int i = 0; i <= {BACK_STEPS}; ++i)
   {{
@@ -157,18 +159,19 @@ bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D bac
     if (i < 3)
     {{
       // Inside or beyond is settled near the entry; later steps only search.
-      float shell = pvenvmapGap(shellDistances, pvenvmapShellFar, x, uv);
-      if (shell > -1e29 && shell < 0.0 && pvenvmapGap(distances, pvenvmapFar, x, uv) >= 0.0)
+      float shell = pvenvmapGap(shellDistances, pvenvmapShellNear, pvenvmapShellFar, x, uv);
+      if (shell > -1e29 && shell < 0.0
+          && pvenvmapGap(distances, pvenvmapNear, pvenvmapFar, x, uv) >= 0.0)
       {{
         return false;  // inside a near object: its hidden side
       }}
     }}
-    float gap = pvenvmapGap(backDistances, pvenvmapBackFar, x, uv);
+    float gap = pvenvmapGap(backDistances, pvenvmapBackNear, pvenvmapBackFar, x, uv);
     if (gap >= 0.0)
     {{
       float gapMid, beyond;
-      float at = pvenvmapRefine(backDistances, pvenvmapBackFar, origin, r, previousT, t,
-                                previousGap, gap, gapMid, beyond);
+      float at = pvenvmapRefine(backDistances, pvenvmapBackNear, pvenvmapBackFar, origin, r,
+                                previousT, t, previousGap, gap, gapMid, beyond);
       vec3 hit = origin + at * r;
       if (abs(gapMid) > {HIT_TOLERANCE} * length(hit)) return false;
       colour = pvenvmapSharp(backColours, 1, pvenvmapCubeMap(hit));
@@ -183,8 +186,9 @@ bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D bac
   return true;
 #endif
 }}
-bool pvenvmapBisect(sampler2D distances, float far, vec3 origin, vec3 r, bool followJump,
-                    inout float lo, float hi, inout float gapLo, out float t, out float gap)
+bool pvenvmapBisect(sampler2D distances, float near, float far, vec3 origin, vec3 r,
+                    bool followJump, inout float lo, float hi, inout float gapLo, out float t,
+                    out float gap)
 {{
   // A crossing of a layer between lo (in front of it) and hi, where a search step passed
   // the layer's silhouette: halve towards where the layer ends (its background) or, with
@@ -195,7 +199,7 @@ bool pvenvmapBisect(sampler2D distances, float far, vec3 origin, vec3 r, bool fo
   for (int k = 0; k < {RIM_STEPS}; ++k)
   {{
     float mid = 0.5 * (lo + hi);
-    float g = pvenvmapGap(distances, far, origin + mid * r, uv);
+    float g = pvenvmapGap(distances, near, far, origin + mid * r, uv);
     if (g >= 0.0) {{ t = mid; gap = g; return true; }}
     if (g < -1e29 || (followJump && g < gapLo - (mid - lo))) {{ hi = mid; }}
     else {{ lo = mid; gapLo = g; }}
@@ -210,13 +214,13 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
   selfHit = false;
   hidden = false;
   float previousT = 0.0;
-  float previousGap = pvenvmapGap(distances, pvenvmapFar, origin, uv);
+  float previousGap = pvenvmapGap(distances, pvenvmapNear, pvenvmapFar, origin, uv);
   // The reflector's own surface, captured as a second layer (its positions
   // and normals) when it is concave.  A ray that starts behind that layer
   // (the outside of a bowl, seen from its centre) only meets it once it has
   // come out in front.
 #if PVENVMAP_SELF_LAYER == 1
-  float previousSelf = pvenvmapGap(selfDistances, pvenvmapSelfFar, origin, uv);
+  float previousSelf = pvenvmapGap(selfDistances, pvenvmapSelfNear, pvenvmapSelfFar, origin, uv);
   // "In front" must be clearly so: on the reflector's own surface the
   // nearest-sampled layer is as likely a texel in front as behind.
   bool selfArmed = previousSelf > -1e29 && previousSelf < -{ARM_MARGIN} * length(origin);
@@ -237,7 +241,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
       t = pvenvmapSearch * s / (1.0 - s);
 #if PVENVMAP_SELF_LAYER == 1
       {{
-        gap = pvenvmapGap(selfDistances, pvenvmapSelfFar, origin + t * r, uv);
+        gap = pvenvmapGap(selfDistances, pvenvmapSelfNear, pvenvmapSelfFar, origin + t * r, uv);
         if (selfArmed && gap >= 0.0) {{ crossed = 2; break; }}
         if (selfArmed && !leftSelf && gap < -1e29 && previousSelf > -1e29)
         {{
@@ -252,7 +256,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
         previousSelf = gap;
       }}
 #endif
-      gap = pvenvmapGap(distances, pvenvmapFar, origin + t * r, uv);
+      gap = pvenvmapGap(distances, pvenvmapNear, pvenvmapFar, origin + t * r, uv);
       if (gap >= 0.0) {{ crossed = 1; break; }}
       if (!jumped && previousGap > previousT - t && gap < previousGap - (t - previousT))
       {{
@@ -272,15 +276,15 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
   float tFound, gapFound;
 #if PVENVMAP_SELF_LAYER == 1
   if (leftSelf && crossed != 2
-      && pvenvmapBisect(selfDistances, pvenvmapSelfFar, origin, r, false, rimLo, rimHi, rimGap,
-                        tFound, gapFound))
+      && pvenvmapBisect(selfDistances, pvenvmapSelfNear, pvenvmapSelfFar, origin, r, false,
+                        rimLo, rimHi, rimGap, tFound, gapFound))
   {{
     previousT = rimLo; previousSelf = rimGap; t = tFound; gap = gapFound; crossed = 2;
   }}
 #endif
   if (jumped && crossed != 2
-      && pvenvmapBisect(distances, pvenvmapFar, origin, r, true, jumpLo, jumpHi, jumpGap,
-                        tFound, gapFound))
+      && pvenvmapBisect(distances, pvenvmapNear, pvenvmapFar, origin, r, true, jumpLo, jumpHi,
+                        jumpGap, tFound, gapFound))
   {{
     // a crossing before the one found, or instead of none
     previousT = jumpLo; previousGap = jumpGap; t = tFound; gap = gapFound; crossed = 1;
@@ -289,8 +293,8 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
   if (crossed == 2)
   {{
     float selfMid, selfBeyond;
-    float at = pvenvmapRefine(selfDistances, pvenvmapSelfFar, origin, r, previousT, t,
-                              previousSelf, gap, selfMid, selfBeyond);
+    float at = pvenvmapRefine(selfDistances, pvenvmapSelfNear, pvenvmapSelfFar, origin, r,
+                              previousT, t, previousSelf, gap, selfMid, selfBeyond);
     vec3 hit = origin + at * r;
     if (abs(selfMid) <= {HIT_TOLERANCE} * length(hit))
     {{
@@ -305,7 +309,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
   if (crossed == 1)
   {{
     float gapMid, beyond;
-    float at = pvenvmapRefine(distances, pvenvmapFar, origin, r, previousT, t,
+    float at = pvenvmapRefine(distances, pvenvmapNear, pvenvmapFar, origin, r, previousT, t,
                               previousGap, gap, gapMid, beyond);
     vec3 hit = origin + at * r;
     if (abs(gapMid) <= {HIT_TOLERANCE} * length(hit))

@@ -248,6 +248,29 @@ class RenderTarget:
         pbo.Download2D(vtk.VTK_UNSIGNED_CHAR, rgba, [width, height], 4, [0, 0])
         return rgba[::-1, :, :3].copy()
 
+    def read_depth(self) -> np.ndarray:
+        """Copy the depth attachment to the CPU (for tests and images).
+
+        Returns
+        -------
+        (height, width) float32
+            Depth-buffer values in [0, 1]; row 0 is the top of the image.
+        """
+        width, height = self.size
+        if width == 0 or not self._depth:
+            raise RuntimeError("no depth has been rendered into this target")
+        self._window.MakeCurrent()
+        texture = self.fbo.GetDepthAttachmentAsTextureObject()
+        pbo = texture.Download()
+        if texture.GetVTKDataType() == vtk.VTK_FLOAT:
+            depth = np.empty((height, width), dtype=np.float32)
+            pbo.Download2D(vtk.VTK_FLOAT, depth, [width, height], 1, [0, 0])
+        else:  # 32-bit fixed point (GL_DEPTH_COMPONENT32), as a shader samples it
+            fixed = np.empty((height, width), dtype=np.uint32)
+            pbo.Download2D(vtk.VTK_UNSIGNED_INT, fixed, [width, height], 1, [0, 0])
+            depth = (fixed / float(2**32 - 1)).astype(np.float32)
+        return depth[::-1].copy()
+
     def release(self) -> None:
         """Free the GL resources (the context must still exist)."""
         if self.size != (0, 0):
@@ -327,13 +350,6 @@ out vec2 sourceCoord;
 void main() { sourceCoord = tcoordMC; gl_Position = vertexMC; }
 """
 
-_COPY_FRAGMENT_SHADER = """//VTK::System::Dec
-//VTK::Output::Dec
-in vec2 sourceCoord;
-uniform sampler2D source;
-void main() { gl_FragData[0] = texture(source, sourceCoord); }
-"""
-
 _QUAD = [-1.0, -1.0, 0.0, 1.0, -1.0, 0.0, 1.0, 1.0, 0.0, -1.0, 1.0, 0.0]
 _QUAD_TCOORDS = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0]
 
@@ -342,8 +358,8 @@ class QuadPass:
     """One quad drawn with a small fragment program over a rectangle of a target.
 
     The fragment program reads ``in vec2 sourceCoord`` (0 to 1 over the
-    quad) and one texture.  Used for drawn copies (:class:`QuadCopier`) and
-    the distance map (:mod:`pvenvmap.render.distance_pass`).
+    quad) and its textures: the search (:mod:`pvenvmap.methods.localized_deferred`), the
+    GGX convolution (:mod:`pvenvmap.render.glossy`), the planar mirror's blur.
 
     Parameters
     ----------
@@ -414,30 +430,3 @@ class QuadPass:
         """Free the vertex array (the program belongs to the window's cache)."""
         self._vao.ReleaseGraphicsResources()
         self._program = None
-
-
-class QuadCopier(QuadPass):
-    """Copy a target's whole colour texture into a rectangle of another, as a draw.
-
-    ``glBlitFramebuffer`` would do the same, but Mesa's llvmpipe turns a
-    same-format blit into a CPU copy that first waits for every queued draw;
-    drawn, the copy joins the queue and the CPU moves on (docs/performance.md,
-    "Measured choices").  Faces render in place; this copies the atlas to the
-    cube-map methods' display textures.
-
-    Parameters
-    ----------
-    render_window : vtkOpenGLRenderWindow
-    """
-
-    def __init__(self, render_window: vtkRenderWindow) -> None:
-        super().__init__(render_window, _COPY_FRAGMENT_SHADER)
-
-    def copy(self, source: RenderTarget, destination: RenderTarget, destination_rect) -> None:
-        """Draw ``source`` into ``destination_rect`` (``(x0, y0, width, height)`` px)."""
-        self.draw(
-            destination,
-            destination_rect,
-            source.fbo.GetColorAttachmentAsTextureObject(0),
-            "source",
-        )

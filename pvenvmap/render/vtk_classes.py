@@ -4,7 +4,13 @@
 ``import pvenvmap`` to what it needs.
 """
 
-from vtkmodules.vtkCommonCore import VTK_FLOAT, VTK_UNSIGNED_CHAR, reference, vtkPoints
+from vtkmodules.vtkCommonCore import (
+    VTK_FLOAT,
+    VTK_UNSIGNED_CHAR,
+    VTK_UNSIGNED_INT,
+    reference,
+    vtkPoints,
+)
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkCellLocator, vtkImageData, vtkPolyData
 from vtkmodules.vtkCommonMath import vtkMatrix4x4
 from vtkmodules.vtkFiltersCore import vtkQuadricClustering, vtkTriangleFilter
@@ -39,6 +45,7 @@ __all__ = [
     "VTK_SCALAR_MODE_USE_CELL_FIELD_DATA",
     "VTK_SURFACE",
     "VTK_UNSIGNED_CHAR",
+    "VTK_UNSIGNED_INT",
     "mutable",
     "vtkActor",
     "vtkCellArray",

@@ -335,15 +335,10 @@ def test_a_resized_window_is_searched_at_its_new_size():
     assert np.mean(np.abs(image - expected).max(axis=2) > 2) < 0.005
 
 
-def test_a_recapture_for_the_lights_alone_keeps_the_distance_maps(monkeypatch):
+def test_a_recapture_for_the_lights_alone_searches_nothing_and_keeps_the_far_sides():
     """Turning the camera turns its lights: the colours are captured again, but the depths
-    are the scene's, and the distance maps made from them (and the near objects' far
-    sides) are kept until the geometry changes.  Each picture is a fresh plotter's."""
-    from pvenvmap.render.distance_pass import DistancePass
-
-    runs = []
-    run = DistancePass.run
-    monkeypatch.setattr(DistancePass, "run", lambda self, *a: runs.append(1) or run(self, *a))
+    are the scene's: the hits searched in them stand, and the near objects' far sides are
+    not drawn again, until the geometry changes.  Each picture is a fresh plotter's."""
 
     def scene(azimuth, ball_at):
         pl, reflection, ball = _scene()
@@ -354,17 +349,25 @@ def test_a_recapture_for_the_lights_alone_keeps_the_distance_maps(monkeypatch):
 
     pl, reflection, ball = scene(0.0, (0.0, 0.0, 0.0))
     pl.screenshot()
-    assert reflection.method.back_layer
-    made, captures = len(runs), reflection.captures
+    method = reflection.method
+    assert method.back_layer
+    captures, shells = reflection.captures, method.shell_capture.faces_rendered
+    searches = method.deferred.searches
     pl.camera.azimuth = 25.0
     pl.render()
     turned = pl.screenshot().astype(int)
     assert reflection.captures == captures + 1, "the camera's lights moved: a recapture"
-    assert len(runs) == made, "no distance map made again"
+    assert method.shell_capture.faces_rendered == shells, "no far side drawn again"
+    # the camera turned: its rays are new, and searched once
+    assert method.deferred.searches == searches + 1
+    searches = method.deferred.searches
+    pl.render()
+    assert method.deferred.searches == searches, "nothing changed: nothing searched"
     ball.position = (0.3, 0.0, 0.2)
     pl.render()
     moved = pl.screenshot().astype(int)
-    assert len(runs) > made, "the geometry changed: the distance maps follow"
+    assert method.shell_capture.faces_rendered > shells, "the geometry changed: far sides too"
+    assert method.deferred.searches > searches
     pl.close()
     for image, (azimuth, at) in ((turned, (25.0, (0, 0, 0))), (moved, (25.0, (0.3, 0.0, 0.2)))):
         fresh, _, _ = scene(azimuth, at)
