@@ -80,7 +80,7 @@ class CubeFacesMethod(Method):
 
     @property
     def drawn_props(self) -> list:
-        return list(self.capture._props)
+        return self.capture.props
 
     def release(self) -> None:
         self.capture.release()

@@ -500,10 +500,6 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         self.back_map.release()
         self.shell_capture.release()
         self.shell_distance.release()
-        for _, shell, _ in self._far_sides.values():
-            if shell is not None:
-                shell.ReleaseGraphicsResources(self.window)
-        self._far_sides = {}
         self._back_proxies.clear()
         self._distances = {}
         super().release()

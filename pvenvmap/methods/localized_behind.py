@@ -4,13 +4,16 @@ A ray that passes behind an object near the reflector is hidden from the capture
 the main layer holds the object's near side there.  Two more layers, at a quarter of the
 faces' edge, answer for it: the scene without the near objects (the background layer:
 what they hide), and the depths of their far sides (the shell layer: a ray in front of a
-shell is inside its object).  :class:`LayersBehindNearObjects` captures them for
+shell is inside its object), drawn by the near objects themselves with their front faces
+culled (:func:`~pvenvmap.render.face_culling.front_faces_culled`).
+:class:`LayersBehindNearObjects` captures them for
 :class:`~pvenvmap.methods.localized.LocalizedMethod`; the search that reads them is
 ``pvenvmapTraceBack`` in :mod:`pvenvmap.methods.localized_glsl`.
 """
 
 from __future__ import annotations
 
+from contextlib import nullcontext
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -18,16 +21,15 @@ import numpy as np
 from ..geometry.shape import bounds_distance
 from ..geometry.sizing import clipping_range
 from ..render import surface_shader
-from ..render.actor_data import change_key, far_side_actor, redraw_key, surface_distance
+from ..render.actor_data import change_key, redraw_key, surface_distance
 from ..render.cube_capture import CubeCapture
 from ..render.depth_maps import DepthMap
+from ..render.face_culling import front_faces_culled
 from ..render.framebuffers import RenderTarget
 from ..render.proxies import ProxyCache
 from .localized_glsl import BACK_NONE, BACK_OBJECTS, BACK_SKY
 
 if TYPE_CHECKING:
-    from vtkmodules.vtkRenderingCore import vtkActor
-
     from .base import CaptureJob
 
 
@@ -53,8 +55,6 @@ class LayersBehindNearObjects:
         self.shell_capture = CubeCapture(self.window)
         self.shell_distance = DepthMap(self.window)
         self.back_layer = BACK_NONE
-        # id(actor) -> (actor, its far-side stand-in or None, the change key it was made at)
-        self._far_sides: dict[int, tuple] = {}
         self._back_proxies = ProxyCache()  # the background drawn at its own, coarser detail
         self._distances: dict[int, tuple] = {}  # id(prop) -> (prop, change key, distance)
         # "back"/"shell" -> (what it shows, what its depths show), as keys
@@ -76,16 +76,10 @@ class LayersBehindNearObjects:
             )
             if not close:
                 far.append(prop)
-            elif prop.IsA("vtkActor") and (shell := self._far_side(prop)) is not None:
-                shells.append(shell)
+            elif prop.IsA("vtkActor"):
+                shells.append(prop)
         present = {id(prop) for prop in job.props}
         self._distances = {k: v for k, v in self._distances.items() if k in present}
-        kept = {id(shell) for shell in shells}
-        for key, (_, shell, _) in list(self._far_sides.items()):
-            if shell is None or id(shell) not in kept:
-                if shell is not None:
-                    shell.ReleaseGraphicsResources(self.window)
-                del self._far_sides[key]
         if len(far) == len(job.props):
             self.back_layer = BACK_NONE
             return
@@ -102,7 +96,7 @@ class LayersBehindNearObjects:
         # used: then a recapture for the lights alone has nothing to draw)
         layers = (
             ("back", far, self.back_capture, self.back_distance, job.before_view, False),
-            # stand-ins only: no other reflector's lookup to turn to the face cameras
+            # depths only: no other reflector's lookup to turn to the face cameras
             ("shell", shells, self.shell_capture, self.shell_distance, None, True),
         )
         for name, props, capture, depths, before_face, depths_only in layers:
@@ -130,18 +124,21 @@ class LayersBehindNearObjects:
             if kept_whole and key is not None and kept is not None and kept[0] == key:
                 continue  # the same picture: nothing to draw
             clip = clipping_range(job.centroid, [p.GetBounds() for p in props], scale=scale)
-            capture.capture(
-                props=props,
-                lights=job.lights,
-                background=job.background,
-                centroid=job.centroid,
-                frames=self.frames(job.map_frame),
-                face_size=size,
-                scale=scale,
-                clip=clip,
-                before_face=before_face,
-                environment=job.environment,
-            )
+            # the shell: the near objects' far sides, as the centre outside them sees them
+            culled = front_faces_culled(props, self.window) if depths_only else nullcontext()
+            with culled:
+                capture.capture(
+                    props=props,
+                    lights=job.lights,
+                    background=job.background,
+                    centroid=job.centroid,
+                    frames=self.frames(job.map_frame),
+                    face_size=size,
+                    scale=scale,
+                    clip=clip,
+                    before_face=before_face,
+                    environment=job.environment,
+                )
             held = capture.atlas
             if name == "back":
                 self.back_map.ensure_size(*held.size)
@@ -158,17 +155,6 @@ class LayersBehindNearObjects:
             entry = (prop, key, surface_distance(prop, centroid))
             self._distances[id(prop)] = entry
         return entry[2]
-
-    def _far_side(self, actor: vtkActor) -> vtkActor | None:
-        """The actor's depth-only far side, made again when the actor or its data change."""
-        key = change_key(actor)
-        entry = self._far_sides.get(id(actor))
-        if entry is None or entry[0] is not actor or entry[2] != key:
-            if entry is not None and entry[1] is not None:
-                entry[1].ReleaseGraphicsResources(self.window)
-            entry = (actor, far_side_actor(actor), key)
-            self._far_sides[id(actor)] = entry
-        return entry[1]
 
 
 def _unlit(props) -> bool:

@@ -279,7 +279,7 @@ def world_points(actor: vtkActor, *, at_most: int | None = None, copy: bool = Tr
 def surface_distance(prop: vtkProp3D, point: ArrayLike) -> float:
     """Distance from a world point to an actor's surface (vtkCellLocator).
 
-    The surface and its locator are :func:`far_side_surface`'s, shared by every reflector
+    The surface and its locator are :func:`distance_surface`'s, shared by every reflector
     that asks (sixteen mirror spheres built 112 locators on their first frame for 18 props).
 
     Parameters
@@ -297,7 +297,7 @@ def surface_distance(prop: vtkProp3D, point: ArrayLike) -> float:
     from . import vtk_classes as vtk
 
     point = np.asarray(point, dtype=float)
-    kept = _far_side_entry(prop) if prop.IsA("vtkActor") else None
+    kept = _distance_surface_entry(prop) if prop.IsA("vtkActor") else None
     if kept is None or kept[0] is None:
         return shape.bounds_distance(point, prop.GetBounds())
     surface, locator = kept
@@ -443,41 +443,42 @@ def _skybox_key(skybox) -> tuple:
     )
 
 
-FAR_SIDE_CELLS = 2_000_000
-"""The most triangles the far-side surfaces kept between calls hold together."""
+DISTANCE_SURFACE_CELLS = 2_000_000
+"""The most triangles the surfaces :func:`surface_distance` keeps between calls hold."""
 
-_far_sides: dict[tuple, list] = {}
+_distance_surfaces: dict[tuple, list] = {}
 """By key, oldest first: ``[surface, its vtkCellLocator or None until asked for]``."""
 
 
-def far_side_surface(actor: vtkActor) -> pv.PolyData | None:
+def distance_surface(actor: vtkActor) -> pv.PolyData | None:
     """``actor``'s triangulated surface in world space, shared by the reflectors near it.
 
-    Every reflector near an actor needs its far side (sixteen mirror spheres on a floor
-    built the floor's 16 times on their first frame, 0.23 s); the surfaces are kept, by the
-    actor's :func:`change_key`, up to :data:`FAR_SIDE_CELLS` triangles (the oldest go
-    first), each with the locator :func:`surface_distance` builds for it.  Copies of the
-    actor's data only: nothing of the actor itself is held.
+    Every reflector asks how far each actor's surface is from its centre (sixteen mirror
+    spheres on a floor built the floor's surface 16 times on their first frame, 0.23 s);
+    the surfaces are kept, by the actor's :func:`change_key`, up to
+    :data:`DISTANCE_SURFACE_CELLS` triangles (the oldest go first), each with the locator
+    :func:`surface_distance` builds for it.  Copies of the actor's data only: nothing of
+    the actor itself is held.
 
     Returns
     -------
     pyvista.PolyData or None
         None when the actor draws no single data set with cells.
     """
-    return _far_side_entry(actor)[0]
+    return _distance_surface_entry(actor)[0]
 
 
-def _far_side_entry(actor: vtkActor) -> list:
+def _distance_surface_entry(actor: vtkActor) -> list:
     key = (address(actor), *change_key(actor))
-    if key in _far_sides:
-        entry = _far_sides.pop(key)
-        _far_sides[key] = entry  # the most recently used
+    if key in _distance_surfaces:
+        entry = _distance_surfaces.pop(key)
+        _distance_surfaces[key] = entry  # the most recently used
         return entry
     entry = [_world_triangles(actor), None]
-    _far_sides[key] = entry
-    total = sum(e[0].n_cells for e in _far_sides.values() if e[0] is not None)
-    while total > FAR_SIDE_CELLS and len(_far_sides) > 1:
-        dropped = _far_sides.pop(next(iter(_far_sides)))[0]
+    _distance_surfaces[key] = entry
+    total = sum(e[0].n_cells for e in _distance_surfaces.values() if e[0] is not None)
+    while total > DISTANCE_SURFACE_CELLS and len(_distance_surfaces) > 1:
+        dropped = _distance_surfaces.pop(next(iter(_distance_surfaces)))[0]
         total -= dropped.n_cells if dropped is not None else 0
     return entry
 
@@ -513,35 +514,3 @@ def _world_triangles(actor: vtkActor) -> pv.PolyData | None:
     surface.SetPoints(out.GetPoints())
     surface.SetPolys(out.GetPolys())
     return _in_world(pv.wrap(surface), actor)
-
-
-def far_side_actor(actor: vtkActor) -> vtkActor | None:
-    """A depth-only stand-in for ``actor``: its surface in world space, front faces culled.
-
-    Drawn from a point outside the surface, it shows the surface's far side.  It has its
-    own mapper, property and buffers: nothing of the user's actor (its shaders, textures or
-    modification time) is shared or touched.  Free it with ``ReleaseGraphicsResources``.
-
-    Parameters
-    ----------
-    actor : vtkActor
-
-    Returns
-    -------
-    vtkActor or None
-        None when the actor draws no single data set with cells.
-    """
-    from . import vtk_classes as vtk
-
-    surface = far_side_surface(actor)
-    if surface is None:
-        return None
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputData(surface)
-    mapper.ScalarVisibilityOff()
-    stand_in = vtk.vtkActor()
-    stand_in.SetMapper(mapper)
-    prop = stand_in.GetProperty()
-    prop.FrontfaceCullingOn()
-    prop.LightingOff()
-    return stand_in

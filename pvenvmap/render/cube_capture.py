@@ -248,6 +248,11 @@ class CubeCapture:
                 ren.Render()
                 self.faces_rendered += 1
 
+    @property
+    def props(self) -> list:
+        """What the faces drew last."""
+        return list(self._props)
+
     def place_face_camera(self, index: int, frame, centroid, angle: float, clip, *, origin=(0, 0)):
         """Aim face renderer ``index`` along ``frame``; return the renderer.
 

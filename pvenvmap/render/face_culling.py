@@ -20,10 +20,15 @@ draw, and only while armed: from just before the main view (whose first draw of 
 reflector is the screen cache's rays, with the main camera) to the end of the main
 renderer's render.  Captures from other centres, and the reflector's own self layer,
 draw it whole.
+
+The same hook draws the objects near a ``localized`` reflector with their front faces
+culled for its shell layer (:func:`front_faces_culled`): their own mapper and program, so
+that the layer compiles nothing the scene's capture did not.
 """
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import weakref
 from typing import TYPE_CHECKING
@@ -58,6 +63,47 @@ def drawing_mapper(actor: vtkActor) -> vtkMapper | None:
     if mapper.IsA("vtkCompositePolyDataMapper"):
         return None
     return mapper
+
+
+@contextlib.contextmanager
+def front_faces_culled(actors, render_window):
+    """Draw ``actors`` with their front faces culled while the block runs, whatever their
+    properties say: seen from outside, a closed surface then shows its far side.
+
+    Set on the GL state around each draw of their polygon mappers, as :class:`FaceCulling`
+    does, after any other observer of the draw (another reflector's own culling); an actor
+    whose polygon mapper is not made yet, or is composite, is drawn whole.
+
+    Parameters
+    ----------
+    actors : list of vtkActor
+    render_window : vtkOpenGLRenderWindow
+        The window whose GL state they draw with.
+    """
+    state = render_window.GetState()
+
+    def cull(*_event) -> None:
+        state.vtkglCullFace(GL_FRONT)
+        state.vtkglEnable(GL_CULL_FACE)
+
+    def restore(*_event) -> None:
+        state.vtkglDisable(GL_CULL_FACE)
+
+    watched: dict[str, tuple] = {}
+    for actor in actors:
+        mapper = drawing_mapper(actor)
+        if mapper is not None and mapper.__this__ not in watched:
+            watched[mapper.__this__] = (
+                mapper,
+                mapper.AddObserver("UpdateShaderEvent", cull, -1.0),
+                mapper.AddObserver("ProgressEvent", restore, -1.0),
+            )
+    try:
+        yield
+    finally:
+        for mapper, *tags in watched.values():
+            for tag in tags:
+                mapper.RemoveObserver(tag)
 
 
 class FaceCulling:
