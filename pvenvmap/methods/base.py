@@ -69,7 +69,7 @@ class CaptureJob:
         What the capture's depths depend on (the props' placement, data and what is
         drawn of them, the centre, the face size and frame; not the lights): two
         captures with equal keys hold the same depths, so what is derived from
-        depths alone (localized's distance maps) is kept.  None where the map's views
+        depths alone (localized's hits, its shell layer) is kept.  None where the map's views
         were not all captured for one key.
     """
 

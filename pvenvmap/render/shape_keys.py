@@ -1,8 +1,8 @@
 """What of a prop its depths show, as keys: its data's shape, and what it draws of it.
 
-The caches of a capture's depths (``localized``'s distance maps, the layers behind near
-objects, the screen cache's hits) and of a prop's world-space geometry (far sides, surface
-distances) key on these, not on a prop's colours: a recapture for colours alone keeps them.
+What is kept of a capture's depths (``localized``'s layers behind near objects, the
+screen cache's hits) and of a prop's world-space geometry (surface distances) keys on
+these, not on a prop's colours: a recapture for colours alone keeps them.
 """
 
 from __future__ import annotations

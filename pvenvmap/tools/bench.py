@@ -190,7 +190,7 @@ def method_ratios(
     """What the true-mirror methods cost beside what they replace, interleaved.
 
     - ``localized_update_over_cubemap``: what an update adds to a frame
-      (capture, distance pass) for the distance-corrected cube map, over the
+      (the capture and its layers, the search) for the distance-corrected cube map, over the
       same for the plain cube map;
     - ``localized_idle_over_cubemap_idle``: a frame with no update: the
       search along each fragment's ray against the plain lookup;

@@ -95,7 +95,7 @@ def test_props_other_than_polygon_data_key_as_they_redraw():
 
 
 def test_the_geometry_caches_key_on_shape_and_normals_not_on_colours():
-    """``change_key`` (far sides, surface distances, the reflector's rays and its self
+    """``change_key`` (surface distances, the reflector's rays and its self
     layer) follows the points, normals and cells, not the colours' arrays of the data the
     mapper draws."""
     pl, _, actor = _actor()
