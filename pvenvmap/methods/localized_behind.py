@@ -92,23 +92,25 @@ class LayersBehindNearObjects:
         size = max(job.face_size // BACK_DIVISOR, 16)
         if self.options.decimate:
             far = self._back_proxies.select(far, job.centroid, size)
-        # (name, props, capture, depths, before each face, whether only its depths are
-        # used: then a recapture for the lights alone has nothing to draw)
+        # (name, props, capture, depths, the target its colours are shown from or None
+        # where only its depths are used (then a recapture for the lights alone has
+        # nothing to draw), before each face)
         layers = (
-            ("back", far, self.back_capture, self.back_distance, job.before_view, False),
+            ("back", far, self.back_capture, self.back_distance, self.back_map, job.before_view),
             # depths only: no other reflector's lookup to turn to the face cameras
-            ("shell", shells, self.shell_capture, self.shell_distance, None, True),
+            ("shell", shells, self.shell_capture, self.shell_distance, None, None),
         )
-        for name, props, capture, depths, before_face, depths_only in layers:
+        for name, props, capture, depths, shown, before_face in layers:
+            depths_only = shown is None
             if not props:
                 # Nothing to draw: no depths, and a capture renderer's background is one
                 # colour (what lies behind the objects comes as props: the backdrop's
                 # skybox), so the background layer is that colour in every direction,
                 # one texel of it, which the search's lookups all read.
                 depths.show_nothing()
-                if not depths_only:
-                    self.back_map.ensure_size(1, 1)
-                    self.back_map.clear(job.background)
+                if shown is not None:
+                    shown.ensure_size(1, 1)
+                    shown.clear(job.background)
                 self._layer_keys.pop(name, None)
                 continue
             # What the layer's depths depend on: the scene's geometry (the job's key)
@@ -140,10 +142,10 @@ class LayersBehindNearObjects:
                     environment=job.environment,
                 )
             held = capture.atlas
-            if name == "back":
-                self.back_map.ensure_size(*held.size)
-                held.exchange(self.back_map)  # the colours and depths shown, without a copy
-                held = self.back_map
+            if shown is not None:
+                shown.ensure_size(*held.size)
+                held.exchange(shown)  # the colours and depths shown, without a copy
+                held = shown
             depths.show(held, *clip)
             self._layer_keys[name] = (key, depth)
 

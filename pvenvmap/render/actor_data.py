@@ -279,8 +279,9 @@ def world_points(actor: vtkActor, *, at_most: int | None = None, copy: bool = Tr
 def surface_distance(prop: vtkProp3D, point: ArrayLike) -> float:
     """Distance from a world point to an actor's surface (vtkCellLocator).
 
-    The surface and its locator are :func:`distance_surface`'s, shared by every reflector
-    that asks (sixteen mirror spheres built 112 locators on their first frame for 18 props).
+    The surface and its locator are kept, by the actor's :func:`change_key`, and shared by
+    every reflector that asks (sixteen mirror spheres built 112 locators on their first
+    frame for 18 props).
 
     Parameters
     ----------
@@ -450,25 +451,17 @@ _distance_surfaces: dict[tuple, list] = {}
 """By key, oldest first: ``[surface, its vtkCellLocator or None until asked for]``."""
 
 
-def distance_surface(actor: vtkActor) -> pv.PolyData | None:
-    """``actor``'s triangulated surface in world space, shared by the reflectors near it.
+def _distance_surface_entry(actor: vtkActor) -> list:
+    """``[surface, locator or None]``: ``actor``'s triangulated surface in world space and
+    the locator :func:`surface_distance` builds for it, shared by every reflector that asks.
 
     Every reflector asks how far each actor's surface is from its centre (sixteen mirror
     spheres on a floor built the floor's surface 16 times on their first frame, 0.23 s);
     the surfaces are kept, by the actor's :func:`change_key`, up to
-    :data:`DISTANCE_SURFACE_CELLS` triangles (the oldest go first), each with the locator
-    :func:`surface_distance` builds for it.  Copies of the actor's data only: nothing of
-    the actor itself is held.
-
-    Returns
-    -------
-    pyvista.PolyData or None
-        None when the actor draws no single data set with cells.
+    :data:`DISTANCE_SURFACE_CELLS` triangles (the oldest go first).  Copies of the actor's
+    data only: nothing of the actor itself is held; the surface is None when the actor
+    draws no single data set with cells.
     """
-    return _distance_surface_entry(actor)[0]
-
-
-def _distance_surface_entry(actor: vtkActor) -> list:
     key = (address(actor), *change_key(actor))
     if key in _distance_surfaces:
         entry = _distance_surfaces.pop(key)
