@@ -41,7 +41,7 @@ from ..diagnostics import quiet_accuracy_warnings
 from . import many_reflectors
 from .frame_kinds import default_ratios
 from .glossy_bench import glossy_ratios
-from .measure import frame_seconds, in_fresh_process, new_plotter
+from .measure import frame_seconds, in_fresh_process, in_turn, new_plotter
 
 if TYPE_CHECKING:
     import pyvista as pv
@@ -370,9 +370,8 @@ def cold_start(*, repeats: int = 5) -> dict:
     for _ in tqdm(range(repeats), desc="cold starts", unit="round", file=sys.stderr):
         samples["pyvista"].append(run(imp.format("")))
         samples["pvenvmap"].append(run(imp.format(", pvenvmap")))
-        # which runs first alternates: the first of two fresh processes runs slower
-        variants = [("plain", ""), ("reflective", ", dynamic_reflection=True")]
-        for name, option in variants if len(samples["plain"]) % 2 == 0 else variants[::-1]:
+        variants = (("plain", ""), ("reflective", ", dynamic_reflection=True"))
+        for name, option in in_turn(variants, len(samples["plain"])):
             samples[name].append(run(first.format(option)))
     med = {k: float(np.median(v)) for k, v in samples.items()}
     t = {k: np.asarray(v) for k, v in samples.items()}

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .measure import in_fresh_process
+from .measure import in_fresh_process, in_turn
 
 SCRIPT = r"""
 import json, os, sys, time, warnings
@@ -70,12 +70,11 @@ def run(variant: str) -> dict:
 
 def ratios(*, pairs: int = 3) -> dict:
     """The default's headline ratios with sixteen reflectors (``pvenvmap bench``): medians
-    over ``pairs`` pairs of fresh processes, which of the two runs first alternating (the
-    first of two runs slower, whichever it is)."""
+    over ``pairs`` pairs of fresh processes, which of the two runs first alternating
+    (:func:`~pvenvmap.tools.measure.in_turn`)."""
     first, drag = [], []
     for k in range(pairs):
-        order = ("default", "spheremap") if k % 2 == 0 else ("spheremap", "default")
-        runs = {variant: run(variant) for variant in order}
+        runs = {variant: run(variant) for variant in in_turn(("default", "spheremap"), k)}
         first.append(runs["default"]["first_frame"] / runs["spheremap"]["first_frame"])
         drag.append(runs["default"]["drag"])
     return {

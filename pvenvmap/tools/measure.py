@@ -22,6 +22,8 @@ from ..render import actor_data
 from ..truth import metrics, reference
 
 if TYPE_CHECKING:
+    from collections.abc import Sequence
+
     import pyvista as pv
     from numpy.typing import ArrayLike
 
@@ -76,6 +78,20 @@ def in_fresh_process(code: str, *args: str):
         env={**os.environ, "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow"},
     )
     return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def in_turn(variants: Sequence, round_index: int) -> Sequence:
+    """``variants`` in the order round ``round_index`` of a paired measurement runs them:
+    reversed every other round, as the first of two fresh processes runs about 5 % slower,
+    whichever code it runs (a plain cold start, 12 pairs each way: 1.054 and 0.982).
+
+    Examples
+    --------
+    >>> from pvenvmap.tools.measure import in_turn
+    >>> in_turn(("plain", "default"), 0), in_turn(("plain", "default"), 1)
+    (('plain', 'default'), ('default', 'plain'))
+    """
+    return variants if round_index % 2 == 0 else variants[::-1]
 
 
 def new_plotter(window: int):
