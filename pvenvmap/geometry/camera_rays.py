@@ -77,6 +77,83 @@ def ray_box_exit(
     return 2 * axis + (d[rows, axis] > 0), t[rows, axis]
 
 
+def ray_box_span(
+    origins: ArrayLike, directions: ArrayLike, bounds: ArrayLike
+) -> tuple[np.ndarray, np.ndarray]:
+    """The stretch of each ray ``origin + t * direction`` that lies in an axis-aligned box.
+
+    The slab test, as :data:`pvenvmap.methods.localized_glsl.SEARCH_GLSL` runs it to stop a
+    search where the ray leaves what the capture drew.
+
+    Parameters
+    ----------
+    origins : (n, 3) float
+        Inside or outside the box.
+    directions : (n, 3) float
+        Not necessarily unit length (``t`` is in their units); a zero component is a ray
+        parallel to that slab.
+    bounds : (6,) float
+        ``(xmin, xmax, ymin, ymax, zmin, zmax)``.
+
+    Returns
+    -------
+    enter, leave : (n,) float
+        The line is in the box for ``enter <= t <= leave``; the ray (``t >= 0``) meets it
+        where ``leave >= max(enter, 0)``.  ``enter > leave`` where the line misses it.
+
+    Examples
+    --------
+    >>> from pvenvmap.geometry.camera_rays import ray_box_span
+    >>> enter, leave = ray_box_span([(0, 0, 0), (0, 0, 5)], [(1, 0, 0), (0, 0, 1)],
+    ...                             (-1, 2, -1, 1, -1, 1))
+    >>> [float(t) for t in enter], [float(t) for t in leave]
+    ([-1.0, -6.0], [2.0, -4.0])
+    """
+    o = np.atleast_2d(np.asarray(origins, dtype=float))
+    d = np.atleast_2d(np.asarray(directions, dtype=float))
+    b = np.asarray(bounds, dtype=float).reshape(3, 2)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        low = (b[:, 0] - o) / d
+        high = (b[:, 1] - o) / d
+    inside = (o >= b[:, 0]) & (o <= b[:, 1])
+    # parallel to a slab: inside it for every t, or never
+    parallel = d == 0
+    enter = np.where(parallel, np.where(inside, -np.inf, np.inf), np.minimum(low, high))
+    leave = np.where(parallel, np.where(inside, np.inf, -np.inf), np.maximum(low, high))
+    return np.max(enter, axis=1), np.min(leave, axis=1)
+
+
+def bounds_about(bounds: ArrayLike, centre: ArrayLike, frame: ArrayLike) -> np.ndarray:
+    """An axis-aligned box's bounds about ``centre`` in the axes of ``frame``.
+
+    Parameters
+    ----------
+    bounds : (6,) float
+        ``(xmin, xmax, ymin, ymax, zmin, zmax)`` in world coordinates.
+    centre : (3,) float
+    frame : (3, 3) float
+        A rotation whose columns are the frame's axes in world coordinates (a map's
+        frame: the identity for one captured in world orientation).
+
+    Returns
+    -------
+    (6,) float
+        The bounds of the box's corners, ``frame.T @ (corner - centre)``: the box itself
+        where the frame is the identity, a box that holds it otherwise.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from pvenvmap.geometry.camera_rays import bounds_about
+    >>> [float(v) for v in bounds_about((0, 2, 0, 1, 0, 1), (1, 0, 0), np.eye(3))]
+    [-1.0, 1.0, 0.0, 1.0, 0.0, 1.0]
+    """
+    b = np.asarray(bounds, dtype=float).reshape(3, 2)
+    corners = np.stack(np.meshgrid(*b, indexing="ij"), axis=-1).reshape(-1, 3)
+    local = (corners - np.asarray(centre, dtype=float)) @ np.asarray(frame, dtype=float)
+    return np.column_stack([local.min(axis=0), local.max(axis=0)]).ravel()
+
+
 def ray_sphere(origins: ArrayLike, directions: ArrayLike, center: ArrayLike, radius) -> np.ndarray:
     """Distance to the first hit on a sphere (``inf`` where missed).
 

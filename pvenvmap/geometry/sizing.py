@@ -10,7 +10,8 @@ rule (:func:`power_of_two_at_least`) and one angular size
 - the disc mesh's subdivisions (:func:`disc_subdivisions`);
 - the detail of the proxies that stand in for heavy actors in the faces
   (:func:`face_pixels_across`, :func:`proxy_divisions`);
-- the faces' clipping range (:func:`clipping_range`).
+- the faces' clipping range (:func:`clipping_range`) and the box that holds what they
+  draw (:func:`captured_extent`).
 
 Sizes are powers of two so that small camera moves keep the same size, and
 with it the same textures, meshes and proxies.
@@ -292,11 +293,7 @@ def clipping_range(
     (1.1432, 3.3498)
     """
     c = np.asarray(centroid, dtype=float)
-    # None: a prop without bounds (a skybox, drawn at the far plane whatever the range)
-    b = np.asarray([x for x in bounds_list if x is not None], dtype=float).reshape(-1, 6)
-    lo, hi = b[:, 0::2], b[:, 1::2]
-    valid = np.all(np.isfinite(b), axis=1) & np.all(lo <= hi, axis=1)
-    lo, hi = lo[valid], hi[valid]
+    lo, hi = _valid_boxes(bounds_list)
     farthest = 0.0
     if len(lo):
         # the farthest corner of a box is, per axis, the bound farther from c
@@ -308,6 +305,49 @@ def clipping_range(
     far = farthest * 1.01
     near = max(0.99 * nearest / math.sqrt(1.0 + 2.0 * scale**2), far * floor_ratio)
     return float(near), float(far)
+
+
+def _valid_boxes(bounds_list) -> tuple[np.ndarray, np.ndarray]:
+    """The lower and upper corners, (n, 3) float each, of the props that have bounds."""
+    # None: a prop without bounds (a skybox, drawn at the far plane whatever the range)
+    b = np.asarray([x for x in bounds_list if x is not None], dtype=float).reshape(-1, 6)
+    lo, hi = b[:, 0::2], b[:, 1::2]
+    valid = np.all(np.isfinite(b), axis=1) & np.all(lo <= hi, axis=1)
+    return lo[valid], hi[valid]
+
+
+def captured_extent(bounds_list, *, pad: float = 0.01) -> np.ndarray | None:
+    """The box that holds every bounded prop a capture draws, padded.
+
+    Nothing a capture holds lies outside it (a skybox, drawn at the far plane, is the
+    background), so a ray searched through the capture meets nothing once it has left it.
+
+    Parameters
+    ----------
+    bounds_list : list of (6,) float or None
+        VTK bounds of the props (``None`` for a prop without bounds).
+    pad : float, default: 0.01
+        Added on every side, as a fraction of the box's diagonal: a proxy drawn in a
+        heavy actor's place (:mod:`pvenvmap.render.proxies`) may reach a little beyond its
+        bounds.
+
+    Returns
+    -------
+    (6,) float or None
+        ``(xmin, xmax, ymin, ymax, zmin, zmax)``; ``None`` when no prop has bounds.
+
+    Examples
+    --------
+    >>> from pvenvmap.geometry.sizing import captured_extent
+    >>> [float(v) for v in captured_extent([(0, 1, 0, 1, 0, 1), None, (2, 3, 0, 1, 0, 1)], pad=0)]
+    [0.0, 3.0, 0.0, 1.0, 0.0, 1.0]
+    """
+    lo, hi = _valid_boxes(bounds_list)
+    if not len(lo):
+        return None
+    lo, hi = lo.min(axis=0), hi.max(axis=0)
+    margin = pad * float(np.linalg.norm(hi - lo))
+    return np.column_stack([lo - margin, hi + margin]).ravel()
 
 
 def bounding_radius(points: ArrayLike, centre: ArrayLike) -> float:

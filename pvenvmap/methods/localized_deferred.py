@@ -63,12 +63,17 @@ FLOATS = (
 )
 """The search's float uniforms (the surface's program has them as custom uniforms)."""
 
+EXTENT = "pvenvmapExtent"
+"""The search's one float-array uniform: ``float[6]``, the bounds ``(xmin, xmax, ...)``
+that hold everything the captures drew, about the capture point in the map's frame."""
+
 
 def search_fragment_shader(*, self_layer: bool, back_layer: int) -> str:
     """The quad's fragment program: each covered pixel's ray searched once, and where it
     met what it shows recorded (:data:`~pvenvmap.methods.localized_glsl.HIT_GLSL`)."""
     declarations = "".join(f"uniform sampler2D {name};\n" for name in SAMPLERS)
     declarations += "".join(f"uniform float {name};\n" for name in FLOATS)
+    declarations += f"uniform float {EXTENT}[6];\n"
     arguments = ", ".join(SAMPLERS)
     return f"""//VTK::System::Dec
 //VTK::Output::Dec
@@ -142,6 +147,7 @@ class DeferredSearch:
         textures: dict,
         floats: dict[str, float],
         *,
+        extent: tuple[float, ...],
         rect: tuple[int, int, int, int],
         self_layer: bool,
         back_layer: int,
@@ -152,9 +158,10 @@ class DeferredSearch:
         destination is cleared whole first (it holds one reflector's rectangle).
 
         ``textures`` maps each of :data:`SAMPLERS` to a ``vtkTextureObject``, ``floats``
-        each of :data:`FLOATS` to its value.  On a software rasterizer a block of pixels
-        without a ray is skipped, but one beside a covered pixel costs what that one
-        does, so ``rect`` should be no larger than what the reflector covers
+        each of :data:`FLOATS` to its value; ``extent`` is :data:`EXTENT`'s six values.
+        On a software rasterizer a block of pixels without a ray is skipped, but one
+        beside a covered pixel costs what that one does, so ``rect`` should be no larger
+        than what the reflector covers
         (:func:`pvenvmap.geometry.camera_rays.screen_rect`).
         """
         if rect[2] <= 0 or rect[3] <= 0:
@@ -175,6 +182,7 @@ class DeferredSearch:
             "pvenvmapRayOrigins",
             clear=True,
             textures={"pvenvmapRayDirections": self.rays.texture_object(1), **textures},
+            arrays={EXTENT: list(extent)},
             pvenvmapRectX=x0,
             pvenvmapRectY=y0,
             pvenvmapRectWidth=width,

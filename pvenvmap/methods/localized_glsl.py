@@ -84,6 +84,32 @@ vec3 pvenvmapSharp(sampler2D colours, int layer, vec2 uv)
   vec2 f = clamp((p - cell - 0.5) * {SHARPNESS} + 0.5, 0.0, 1.0);
   return pvenvmapFetch(colours, layer, (cell + f + 0.5) / size);
 }}
+float pvenvmapLeaves(vec3 origin, vec3 r)
+{{
+  // Where the ray leaves the box that holds everything the captures drew (pvenvmapExtent,
+  // about the capture point; geometry/camera_rays.py's ray_box_span): beyond it the ray
+  // meets nothing.  -1 where it is outside and never meets the box.
+  vec3 lo = vec3(pvenvmapExtent[0], pvenvmapExtent[2], pvenvmapExtent[4]);
+  vec3 hi = vec3(pvenvmapExtent[1], pvenvmapExtent[3], pvenvmapExtent[5]);
+  if (any(greaterThan(lo, hi))) return -1.0;  // nothing captured has bounds
+  // a direction parallel to a slab: a huge parameter of the right sign, not inf * 0
+  vec3 inverse = 1.0 / mix(r, vec3(1e-20), equal(r, vec3(0.0)));
+  vec3 a = (lo - origin) * inverse, b = (hi - origin) * inverse;
+  vec3 enter = min(a, b), leave = max(a, b);
+  float enters = max(max(enter.x, enter.y), enter.z);
+  float leaves = min(min(leave.x, leave.y), leave.z);
+  return enters > leaves ? -1.0 : leaves;
+}}
+vec3 pvenvmapBeyond(sampler2D colours, sampler2D backColours, vec3 r)
+{{
+  // What a ray that left everything captured shows: what lies beyond the near objects
+  // (the background layer) in its direction, where that layer was captured.
+#if PVENVMAP_BACK_LAYER != {BACK_NONE}
+  return pvenvmapFetch(backColours, 1, pvenvmapCubeMap(r));
+#else
+  return pvenvmapFetch(colours, 0, pvenvmapCubeMap(r));
+#endif
+}}
 float pvenvmapGap(sampler2D distances, float near, float far, vec3 x, out vec2 uv)
 {{
   // how far x lies beyond the captured surface along its face's axis (< 0: in front)
@@ -151,8 +177,10 @@ bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D bac
   float previousT = 0.0;
   float previousGap = pvenvmapGap(backDistances, pvenvmapBackNear, pvenvmapBackFar, origin, uv);
   if (previousGap >= 0.0) return false;
+  float leaves = pvenvmapLeaves(origin, r);
   for (int i = 0; i <= {BACK_STEPS}; ++i)
   {{
+    if (previousT > leaves) break;  // the last step left all the captures hold
     float s = 0.995 * float(i) / {float(BACK_STEPS)};
     float t = 0.5 * pvenvmapSearch * s / (1.0 - s);
     vec3 x = origin + t * r;
@@ -207,12 +235,16 @@ bool pvenvmapBisect(sampler2D distances, float near, float far, vec3 origin, vec
   return false;
 }}
 vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours,
-                   sampler2D selfDistances, vec3 origin, vec3 r, out bool selfHit,
-                   out bool hidden, out vec3 hitPoint, out vec3 hitNormal)
+                   sampler2D selfDistances, sampler2D backColours, vec3 origin, vec3 r,
+                   out bool selfHit, out bool hidden, out vec3 hitPoint, out vec3 hitNormal)
 {{
   vec2 uv;
   selfHit = false;
   hidden = false;
+  // Most of a mirror's sky is a ray that is outside everything the captures hold from
+  // its start, or soon after: it meets nothing, and is not searched further.
+  float leaves = pvenvmapLeaves(origin, r);
+  if (leaves <= 0.0) return pvenvmapBeyond(colours, backColours, r);
   float previousT = 0.0;
   float previousGap = pvenvmapGap(distances, pvenvmapNear, pvenvmapFar, origin, uv);
   // The reflector's own surface, captured as a second layer (its positions
@@ -237,6 +269,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
     // each step stays one or two lookups.
     for (int i = 1; i <= {LINEAR_STEPS}; ++i)
     {{
+      if (previousT > leaves) break;  // the last step left all the captures hold
       float s = 0.995 * float(i) / {float(LINEAR_STEPS)};
       t = pvenvmapSearch * s / (1.0 - s);
 #if PVENVMAP_SELF_LAYER == 1
@@ -324,6 +357,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
     hitPoint = hit;
     return pvenvmapFetch(colours, 0, pvenvmapCubeMap(origin + beyond * r));
   }}
+  if (previousT > leaves) return pvenvmapBeyond(colours, backColours, r);
   return pvenvmapFetch(colours, 0, pvenvmapCubeMap(r));
 }}
 vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfColours,
@@ -338,8 +372,8 @@ vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfCol
 #if PVENVMAP_SELF_LAYER == 1
   for (int bounce = 0; bounce < {BOUNCES}; ++bounce)
   {{
-    colour = pvenvmapTrace(colours, distances, selfColours, selfDistances, origin, r,
-                           selfHit, hidden, hit, n);
+    colour = pvenvmapTrace(colours, distances, selfColours, selfDistances, backColours,
+                           origin, r, selfHit, hidden, hit, n);
     if (hidden || !selfHit) break;
     // The ray met the reflector itself: bounce off the normal the layer holds.
     r = reflect(r, n);
@@ -347,8 +381,8 @@ vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfCol
   }}
   if (selfHit) return pvenvmapBlack();  // out of bounces, as a chain of mirrors fades
 #else
-  colour = pvenvmapTrace(colours, distances, selfColours, selfDistances, origin, r,
-                         selfHit, hidden, hit, n);
+  colour = pvenvmapTrace(colours, distances, selfColours, selfDistances, backColours,
+                         origin, r, selfHit, hidden, hit, n);
 #endif
 #if PVENVMAP_BACK_LAYER != {BACK_NONE}
   // Behind a near object: the background layer, searched once, outside the loop.

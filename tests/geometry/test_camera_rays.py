@@ -102,3 +102,69 @@ def test_a_narrowed_projection_puts_each_target_pixel_where_the_viewports_was(
     target = np.stack([2 * (i + 0.5) / width - 1, 2 * (j + 0.5) / height - 1], -1).reshape(-1, 2)
     np.testing.assert_allclose(narrowed[:, :2], target, atol=1e-9)
     np.testing.assert_array_equal(narrowed[:, 2:], points[:, 2:])  # depth and w untouched
+
+
+coordinate = st.floats(min_value=-10.0, max_value=10.0)
+# a ray's direction is a unit vector's: a component is 0 (parallel to a slab) or not tiny
+component = (
+    st.sampled_from([0.0])
+    | st.floats(min_value=1e-3, max_value=3.0)
+    | st.floats(min_value=1e-3, max_value=3.0).map(lambda v: -v)
+)
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    st.tuples(coordinate, coordinate, coordinate),
+    st.tuples(st.floats(0.0, 5.0), st.floats(0.0, 5.0), st.floats(0.0, 5.0)),
+    st.tuples(coordinate, coordinate, coordinate),
+    st.tuples(component, component, component).filter(lambda d: any(d)),
+    st.floats(min_value=-30.0, max_value=30.0),
+)
+def test_a_ray_is_in_the_box_exactly_over_its_span(low, size, origin, direction, t):
+    """What the search stops at (localized's pvenvmapLeaves): every point of the line
+    between ``enter`` and ``leave`` is in the box and none outside that stretch, also for
+    directions parallel to a slab."""
+    bounds = np.column_stack([low, np.add(low, size)]).ravel()
+    enter, leave = camera_rays.ray_box_span([origin], [direction], bounds)
+    point = np.add(origin, t * np.asarray(direction))
+    b = bounds.reshape(3, 2)
+    # a little inside / outside of each slab, against rounding at the walls
+    scale = 1e-9 * (1.0 + np.abs(point).max())
+    inside = np.all((point >= b[:, 0] + scale) & (point <= b[:, 1] - scale))
+    outside = np.any((point < b[:, 0] - scale) | (point > b[:, 1] + scale))
+    if inside:
+        assert enter[0] <= t <= leave[0]
+    if outside:
+        assert not (enter[0] + 1e-9 < t < leave[0] - 1e-9) or enter[0] > leave[0]
+
+
+def test_a_ray_that_misses_the_box_or_starts_beyond_it_never_meets_it():
+    bounds = (-1, 1, -1, 1, -1, 1)
+    enter, leave = camera_rays.ray_box_span(
+        [(0, 5, 0), (0, 0, 3), (0, 0, 0)], [(1, 0, 0), (0, 0, 1), (0, 0, -1)], bounds
+    )
+    assert enter[0] > leave[0]  # parallel to the box's y slab, outside it
+    assert leave[1] < 0  # above the box, going up
+    assert enter[2] == -1 and leave[2] == 1
+
+
+@settings(max_examples=100, deadline=None)
+@given(
+    st.tuples(coordinate, coordinate, coordinate),
+    st.tuples(st.floats(0.0, 5.0), st.floats(0.0, 5.0), st.floats(0.0, 5.0)),
+    st.tuples(coordinate, coordinate, coordinate),
+    st.floats(min_value=0.0, max_value=2 * np.pi),
+)
+def test_a_box_about_a_point_in_a_turned_frame_holds_every_corner(low, size, centre, angle):
+    bounds = np.column_stack([low, np.add(low, size)]).ravel()
+    c, s = np.cos(angle), np.sin(angle)
+    frame = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    about = camera_rays.bounds_about(bounds, centre, frame).reshape(3, 2)
+    corners = np.stack(np.meshgrid(*bounds.reshape(3, 2), indexing="ij"), -1).reshape(-1, 3)
+    local = (corners - centre) @ frame  # the map frame's coordinates of each corner
+    assert np.all(local >= about[:, 0] - 1e-9) and np.all(local <= about[:, 1] + 1e-9)
+    np.testing.assert_allclose(
+        camera_rays.bounds_about(bounds, centre, np.eye(3)).reshape(3, 2),
+        bounds.reshape(3, 2) - np.asarray(centre)[:, None],
+    )

@@ -141,3 +141,12 @@ def test_storage_holds_what_is_needed_and_a_shared_one_never_shrinks(needed, hel
         and 4 * needed[0] * needed[1] >= held[0] * held[1]
     ):
         assert size == held
+
+
+def test_the_captured_extent_holds_every_bounded_prop_and_ignores_the_rest():
+    boxes = [(2, 3, -1, 1, -1, 1), None, (1, -1, 0, 0, 0, 0), (-40, -39, 5, 6, 0, 1)]
+    extent = sizing.captured_extent(boxes, pad=0.01).reshape(3, 2)
+    tight = np.array([[-40, 3], [-1, 6], [-1, 1]], float)
+    margin = 0.01 * np.linalg.norm(tight[:, 1] - tight[:, 0])
+    np.testing.assert_allclose(extent, tight + np.array([-margin, margin]))
+    assert sizing.captured_extent([None, (1, -1, 0, 0, 0, 0)]) is None  # a skybox, nothing

@@ -317,3 +317,70 @@ def test_a_translucent_concave_mirror_reflects_itself_as_the_opaque_one_does():
     # measured: mean 9.2/255, 5% of the pixels over 40 (VTK's order-independent blending
     # is not an exact half); before, 28.9 and 29%
     assert error.mean() < 15 and np.mean(error > 40) < 0.1, (error.mean(), np.mean(error > 40))
+
+
+def _open_scene(pl, *, cube_at=(2.6, 0.0, -0.4)):
+    """A mirror over a checker floor with objects round it under an open sky: most of the
+    mirror's sky rays leave everything captured within a step or two."""
+    pl.background_color = (0.53, 0.66, 0.82)
+    floor = pv.Plane(center=(0, 0, -1.6), i_size=10, j_size=10, i_resolution=10, j_resolution=10)
+    floor.cell_data["checker"] = (np.add.outer(np.arange(10), np.arange(10)) % 2).ravel()
+    pl.add_mesh(
+        floor, scalars="checker", cmap=["#303040", "#e8e8e8"], show_scalar_bar=False, lighting=False
+    )
+    cube = pl.add_mesh(pv.Cube(center=cube_at), color="tomato", lighting=False)
+    pl.add_mesh(pv.Sphere(radius=0.6, center=(-0.4, -2.4, -0.6)), color="royalblue", lighting=False)
+    mirror = pl.add_mesh(pv.Sphere(theta_resolution=96, phi_resolution=96), dynamic_reflection=True)
+    pl.camera_position = [(2.5, -3.0, 1.6), (0.0, 0.0, -0.2), (0.0, 0.0, 1.0)]
+    return mirror, cube
+
+
+def test_rays_are_searched_only_while_inside_what_the_captures_hold(
+    make_plotter, frame, monkeypatch
+):
+    """A ray that has left the box holding every captured prop meets nothing, and is not
+    searched further (the demo scene's scripted orbit: the search 56 -> 40 ms).  Searched on
+    to the end instead (an unbounded extent), the mirror is the same but for the rays that
+    showed a near object's colour round its reflection's edge, and the true mirror agrees
+    better with the stop than without it (a box left too small, turned or stale would cut
+    rays short: hundreds of pixels)."""
+    from pvenvmap.methods import localized
+    from pvenvmap.tools.measure import error_against_truth
+
+    images, errors = {}, {}
+    unbounded = np.array([-1e6, 1e6] * 3)
+    for bounded in (True, False):
+        if not bounded:
+            monkeypatch.setattr(localized, "captured_extent", lambda boxes, pad: unbounded)
+        pl = make_plotter(window_size=(240, 180), lighting="none")
+        mirror, _ = _open_scene(pl)
+        images[bounded] = frame(pl)
+        errors[bounded], truth = error_against_truth(images[bounded] / 255.0, pl, mode="surface")
+        if bounded:
+            extent = np.reshape(pl.reflections[mirror].method._extent, (3, 2))
+    # the floor's 10 x 10 units and the cube's top about the mirror's centre, padded
+    tight = np.array([[-5, 5], [-5, 5], [-1.6, 0.1]])
+    pad = 0.01 * np.linalg.norm(tight[:, 1] - tight[:, 0])
+    np.testing.assert_allclose(extent, tight + np.array([-pad, pad]), atol=1e-6)
+    differ = np.abs(images[True].astype(int) - images[False].astype(int)).max(axis=-1) > 8
+    assert differ.sum() <= 0.01 * truth.reflector.sum(), differ.sum()
+    assert errors[True]["wrong_fraction"] <= errors[False]["wrong_fraction"], errors
+    assert errors[True]["psnr"] >= errors[False]["psnr"] - 0.02, errors
+
+
+def test_an_object_moved_out_of_the_last_captures_box_is_still_met(make_plotter, frame):
+    """The box the search stops at is the capture's: an object moved beyond the box of the
+    capture before is in the next one, as a fresh plotter shows it."""
+    pl = make_plotter(window_size=(200, 150), lighting="none")
+    _, cube = _open_scene(pl)
+    frame(pl)
+    cube.position = (-0.4, -0.5, 1.7)  # above every object: out of the box captured before
+    moved = frame(pl)
+    fresh = make_plotter(window_size=(200, 150), lighting="none")
+    _open_scene(fresh, cube_at=(2.2, -0.5, 1.3))
+    expected = frame(fresh)
+    differ = np.abs(moved.astype(int) - expected.astype(int)).max(axis=-1) > 8
+    # the cube is at the window's right edge, its reflection in the mirror left of it
+    reflected = (expected[:, :160, 0] > 150) & (expected[:, :160, 1] < 120)
+    assert reflected.sum() > 40, reflected.sum()
+    assert differ.sum() <= 20, differ.sum()
