@@ -128,7 +128,7 @@ class DynamicReflection:
         self._pending_frame = np.eye(3)
         self._drawn_key = None
         self._capture_geometry = None  # geometry_key of the map being captured
-        self._drawn: tuple = ([], (1e-3, 1.0), None)
+        self._drawn: tuple = ([], (1e-3, 1.0), np.zeros((0, 6)))
         self._checked_key = None
         self._points_key = None
         self._points_problem: str | None = None
@@ -467,7 +467,7 @@ class DynamicReflection:
         self, props: Sequence[vtkProp3D], lights: Sequence[vtkLight], face_size: int
     ) -> CaptureJob:
         centroid = self.centroid()
-        drawn, clip, extent = self._drawn_and_clip(
+        drawn, clip, boxes = self._drawn_and_clip(
             props, centroid, face_size, self.method.capture_scale(face_size)
         )
         return CaptureJob(
@@ -477,7 +477,7 @@ class DynamicReflection:
             centroid=centroid,
             face_size=face_size,
             clip=clip,
-            extent=extent,
+            boxes=boxes,
             map_frame=self._pending_frame,
             screen_diameter=self.screen_diameter(),
             concave=self.checks.concave,
@@ -534,7 +534,7 @@ class DynamicReflection:
     def _drawn_and_clip(
         self, props: Sequence[vtkProp3D], centroid: np.ndarray, face_size: int, scale: float
     ):
-        """What the capture draws (proxies), its clipping range and the box that holds
+        """What the capture draws (proxies), its clipping range and the boxes that hold
         what it draws, reused while the props, the centroid and the face size stay as
         they were (a camera orbit recaptures every frame with an unchanged scene)."""
         key = (self._props_state, tuple(centroid), face_size, scale)
@@ -542,14 +542,17 @@ class DynamicReflection:
             drawn = (
                 self.proxies.select(props, centroid, face_size) if self.options.decimate else props
             )
-            bounds = [p.GetBounds() for p in props]
-            clip = sizing.clipping_range(centroid, bounds, scale=scale)
+            clip = sizing.clipping_range(centroid, [p.GetBounds() for p in props], scale=scale)
+            # what is drawn: a proxy may reach a little beyond its actor's bounds
+            texel = 2.0 * scale / face_size
+            drawn_bounds = [p.GetBounds() for p in drawn]
+            boxes = sizing.captured_boxes(drawn_bounds, centroid, texel_angle=texel)
             self._drawn_key = key
-            self._drawn = (drawn, clip, sizing.captured_extent(bounds))
-        drawn, clip, extent = self._drawn
+            self._drawn = (drawn, clip, boxes)
+        drawn, clip, boxes = self._drawn
         # What lies behind the objects (render/backdrop.py), at infinity.
         backdrop = self.backdrop.actor_for_capture(self.renderer)
-        return ([*drawn, backdrop] if backdrop is not None else drawn), clip, extent
+        return ([*drawn, backdrop] if backdrop is not None else drawn), clip, boxes
 
     def release(self) -> None:
         """Undo everything: shaders, textures, GL resources."""

@@ -10,8 +10,8 @@ rule (:func:`power_of_two_at_least`) and one angular size
 - the disc mesh's subdivisions (:func:`disc_subdivisions`);
 - the detail of the proxies that stand in for heavy actors in the faces
   (:func:`face_pixels_across`, :func:`proxy_divisions`);
-- the faces' clipping range (:func:`clipping_range`) and the box that holds what they
-  draw (:func:`captured_extent`).
+- the faces' clipping range (:func:`clipping_range`) and the boxes that hold what
+  they draw (:func:`captured_boxes`).
 
 Sizes are powers of two so that small camera moves keep the same size, and
 with it the same textures, meshes and proxies.
@@ -316,38 +316,84 @@ def _valid_boxes(bounds_list) -> tuple[np.ndarray, np.ndarray]:
     return lo[valid], hi[valid]
 
 
-def captured_extent(bounds_list, *, pad: float = 0.01) -> np.ndarray | None:
-    """The box that holds every bounded prop a capture draws, padded.
+MAX_CAPTURED_BOXES = 8
+"""How many boxes :func:`captured_boxes` gives at most (the search tests a ray against each)."""
 
-    Nothing a capture holds lies outside it (a skybox, drawn at the far plane, is the
-    background), so a ray searched through the capture meets nothing once it has left it.
+
+def captured_boxes(
+    bounds_list, centroid: ArrayLike, *, texel_angle: float, count: int = MAX_CAPTURED_BOXES
+) -> np.ndarray:
+    """Boxes that hold every bounded prop a capture draws, a few props' to a box.
+
+    Nothing a capture holds lies outside them (a skybox, drawn at the far plane, is the
+    background), so a ray searched through the capture meets nothing once it is beyond
+    the last of them it meets.  The props' own boxes are kept where there are at most
+    ``count``; more are merged two at a time, each time the pair whose union adds least
+    surface (what a ray is likelier to meet: the sky above a floor and a few objects stays
+    outside every box).
 
     Parameters
     ----------
     bounds_list : list of (6,) float or None
         VTK bounds of the props (``None`` for a prop without bounds).
-    pad : float, default: 0.01
-        Added on every side, as a fraction of the box's diagonal: a proxy drawn in a
-        heavy actor's place (:mod:`pvenvmap.render.proxies`) may reach a little beyond its
-        bounds.
+    centroid : (3,) float
+        The capture point.
+    texel_angle : float
+        The angle (radians) a texel of the capture spans.  Each box is padded by two
+        texels at its farthest corner's distance: a nearest-sampled depth puts the
+        surface it holds up to half a texel off the true one, so a ray can cross the
+        captured surface a little beyond a box's wall.
+    count : int, default: 8
 
     Returns
     -------
-    (6,) float or None
-        ``(xmin, xmax, ymin, ymax, zmin, zmax)``; ``None`` when no prop has bounds.
+    (k, 6) float
+        ``(xmin, xmax, ymin, ymax, zmin, zmax)`` per box, ``k <= count``; ``k = 0`` when no
+        prop has bounds.
 
     Examples
     --------
-    >>> from pvenvmap.geometry.sizing import captured_extent
-    >>> [float(v) for v in captured_extent([(0, 1, 0, 1, 0, 1), None, (2, 3, 0, 1, 0, 1)], pad=0)]
-    [0.0, 3.0, 0.0, 1.0, 0.0, 1.0]
+    >>> from pvenvmap.geometry.sizing import captured_boxes
+    A box whose farthest corner is 2.45 from the centre, texels of 0.01 radians (a pad of
+    0.049), and a prop without bounds:
+
+    >>> boxes = captured_boxes([(1, 2, 0, 1, 0, 1), None], (0, 0, 0), texel_angle=0.01)
+    >>> boxes.round(3).tolist()
+    [[0.951, 2.049, -0.049, 1.049, -0.049, 1.049]]
     """
     lo, hi = _valid_boxes(bounds_list)
-    if not len(lo):
-        return None
-    lo, hi = lo.min(axis=0), hi.max(axis=0)
-    margin = pad * float(np.linalg.norm(hi - lo))
-    return np.column_stack([lo - margin, hi + margin]).ravel()
+    if len(lo) > 4 * count:
+        # many props: first into 4 * count runs along the axis they spread over most
+        centres = 0.5 * (lo + hi)
+        axis = int(np.argmax(np.ptp(centres, axis=0)))
+        runs = np.array_split(np.argsort(centres[:, axis]), 4 * count)
+        lo = np.array([lo[run].min(axis=0) for run in runs])
+        hi = np.array([hi[run].max(axis=0) for run in runs])
+    lo, hi = list(lo), list(hi)
+    while len(lo) > count:
+        low, high = np.array(lo), np.array(hi)
+        union = np.maximum(high[:, None], high[None]) - np.minimum(low[:, None], low[None])
+        alone = _surface(high - low)
+        added = _surface(union) - alone[:, None] - alone[None]
+        np.fill_diagonal(added, np.inf)
+        i, j = np.unravel_index(np.argmin(added), added.shape)
+        lo[i], hi[i] = np.minimum(lo[i], lo[j]), np.maximum(hi[i], hi[j])
+        del lo[j], hi[j]
+    if not lo:
+        return np.zeros((0, 6))
+    low, high = np.array(lo), np.array(hi)
+    c = np.asarray(centroid, dtype=float)
+    corner = np.where(np.abs(low - c) > np.abs(high - c), low, high)
+    pad = 2.0 * texel_angle * np.linalg.norm(corner - c, axis=1)
+    # and the float rounding of a depth far from the centre
+    pad = pad[:, None] + 1e-6 * np.abs(corner - c).max(axis=1, keepdims=True)
+    return np.stack([low - pad, high + pad], axis=-1).reshape(-1, 6)
+
+
+def _surface(size: np.ndarray) -> np.ndarray:
+    """Surface areas of boxes of edges ``size`` (..., 3)."""
+    x, y, z = size[..., 0], size[..., 1], size[..., 2]
+    return 2.0 * (x * y + y * z + z * x)
 
 
 def bounding_radius(points: ArrayLike, centre: ArrayLike) -> float:

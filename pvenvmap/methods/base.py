@@ -46,9 +46,9 @@ class CaptureJob:
         Capture resolution (pixels along a face's edge).
     clip : (2,) float
         Near and far planes for the capture cameras.
-    extent : (6,) float or None
-        World bounds ``(xmin, xmax, ...)`` that hold every prop the capture draws
-        (:func:`pvenvmap.geometry.sizing.captured_extent`); ``None`` where none has bounds.
+    boxes : (k, 6) float
+        World bounds ``(xmin, xmax, ...)`` of boxes that hold every prop the capture draws
+        (:func:`pvenvmap.geometry.sizing.captured_boxes`); none where no prop has bounds.
     map_frame : (3, 3) float
         Eye-to-world rotation the map is captured in: the main camera's for a
         view-dependent method, the identity otherwise.
@@ -89,7 +89,7 @@ class CaptureJob:
     before_view: Callable[..., None] | None = None
     environment: Any = None
     geometry_key: tuple | None = None
-    extent: np.ndarray | None = None
+    boxes: np.ndarray | None = None
 
 
 class Method:

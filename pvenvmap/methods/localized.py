@@ -31,7 +31,7 @@ from typing import TYPE_CHECKING, ClassVar
 import numpy as np
 
 from ..geometry.camera_rays import bounds_about, screen_rect
-from ..geometry.sizing import captured_extent, clipping_range
+from ..geometry.sizing import captured_boxes, clipping_range
 from ..render import screen_cache, surface_shader
 from ..render.actor_data import (
     change_key,
@@ -46,8 +46,15 @@ from ..render.screen_cache import ScreenCache
 from .base import CaptureJob
 from .cubemap import CubeMapMethod, cube_lookup_glsl
 from .localized_behind import LayersBehindNearObjects
-from .localized_deferred import EXTENT, FLOATS, GBUFFER_IMPL, SAMPLERS, DeferredSearch
-from .localized_glsl import BACK_NONE, BACK_OBJECTS, HIT_GLSL, LOCALIZED_IMPL, SEARCH_GLSL
+from .localized_deferred import BOXES, FLOATS, GBUFFER_IMPL, SAMPLERS, DeferredSearch
+from .localized_glsl import (
+    BACK_NONE,
+    BACK_OBJECTS,
+    BOX_SLOTS,
+    HIT_GLSL,
+    LOCALIZED_IMPL,
+    SEARCH_GLSL,
+)
 from .registry import register
 
 if TYPE_CHECKING:
@@ -64,9 +71,9 @@ BACK_TEXTURE = "pvenvmapBackTexture"
 BACK_DISTANCE_TEXTURE = "pvenvmapBackDistance"
 SHELL_DISTANCE_TEXTURE = "pvenvmapShellDistance"
 # pvenvmapScale, the first of FLOATS, is the shaded methods' own uniform.
-_UNIFORMS = ("pvenvmapEyeOrigin", *FLOATS[1:], EXTENT, screen_cache.RECT_UNIFORM)
-NO_EXTENT = (1.0, -1.0, 1.0, -1.0, 1.0, -1.0)
-"""The search's extent where nothing captured has bounds: every ray meets nothing."""
+_UNIFORMS = ("pvenvmapEyeOrigin", *FLOATS[1:], BOXES, screen_cache.RECT_UNIFORM)
+NO_BOXES = (1.0, -1.0, 1.0, -1.0, 1.0, -1.0) * BOX_SLOTS
+"""The search's boxes where nothing captured has bounds: empty, met by no ray."""
 
 _SEARCH = f"""
   vec3 pvenvmapEnvColour = pvenvmapLocalized({", ".join(SAMPLERS)},
@@ -115,10 +122,10 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         self._distance_key = None
         self._centre = np.zeros(3)
         self._radius = 1.0
-        # the box that holds what the layers hold, about the centre in the map's frame
-        self._extent = NO_EXTENT
-        self._job_extent = None  # the scene's (CaptureJob.extent, world) and the map's frame
-        self._self_bounds = None  # the reflector's, when its layer was captured
+        # the boxes that hold what the layers hold, about the centre in the map's frame
+        self._boxes = NO_BOXES
+        self._job_boxes = None  # the scene's (CaptureJob.boxes, world) and the map's frame
+        self._self_box = None  # the reflector's, padded, when its layer was captured
         # The reflection colours the main view reads, searched once per pixel.
         self.screen = ScreenCache(self.window)
         self.deferred = DeferredSearch(self.window)
@@ -234,7 +241,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         self._distance_key = job.geometry_key
         self._centre = np.asarray(job.centroid, dtype=float)
         self._radius = self._current_radius()
-        self._job_extent = (job.extent, job.map_frame)
+        self._job_boxes = (job.boxes, job.map_frame)
         self._set_search_floats()  # the self layer's start offset follows the radius
         # From inside a closed body (an airplane's fuselage) the layer would hold only the
         # inside of its walls, and rays from the outside meet it falsely: no layer there.
@@ -242,7 +249,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         self._self_job = job if self.self_layer else None
         if self.self_layer:
             self._capture_self(job)
-        self._update_extent()
+        self._update_boxes()
         self._capture_background(job)
         if (self.self_layer, self.back_layer) != self._layers:
             self._layers = (self.self_layer, self.back_layer)
@@ -302,7 +309,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         if back_layer != BACK_NONE:
             # a layer with nothing to draw is left out of the keys: it holds nothing
             geometry += [self._layer_keys.get(name, ((), ()))[1] for name in ("back", "shell")]
-        inputs = (self._layers, tuple(geometry), self._search_floats(), self._extent)
+        inputs = (self._layers, tuple(geometry), self._search_floats(), self._boxes)
         if any(part is None for part in geometry):
             # captured without a geometry key (over several frames): every capture counts
             inputs = (*inputs, self.views_rendered)
@@ -343,7 +350,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
             self.screen.target,
             textures,
             floats,
-            extent=self._extent,
+            boxes=self._boxes,
             rect=self._rays_drawn,
             self_layer=self._layers[0],
             back_layer=self._layers[1],
@@ -405,8 +412,11 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         if key == self._self_key:
             return
         self._self_key = key
-        self._self_bounds = tuple(self.actor.GetBounds())
-        clip = clipping_range(job.centroid, [self._self_bounds], scale=scale)
+        bounds = self.actor.GetBounds()
+        self._self_box = captured_boxes(
+            [bounds], job.centroid, texel_angle=2.0 * scale / job.face_size
+        )
+        clip = clipping_range(job.centroid, [bounds], scale=scale)
         drawn_with = self.program
         self._use("normals")
         # Its normals, not its colours: a translucent reflector would be drawn through the
@@ -440,7 +450,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         self.self_map.ensure_size(*atlas.size)
         atlas.exchange(self.self_map)  # the normals and depths shown, without a copy
         self.self_distance.show(self.self_map, *clip)
-        self._update_extent()  # also where it was reshaped since the map was captured
+        self._update_boxes()  # also where it was reshaped since the map was captured
 
     def face_view(
         self, eye_to_map: np.ndarray, *, parallel: bool, eye_position: np.ndarray
@@ -462,23 +472,21 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
             *(depths.near for depths in layers),
         )
 
-    def _update_extent(self) -> None:
-        """The box the search stops at (:data:`~.localized_deferred.EXTENT`): what the
+    def _update_boxes(self) -> None:
+        """The boxes the search stops at (:data:`~.localized_deferred.BOXES`): what the
         scene's capture drew, and the reflector itself where its own layer is searched."""
-        if self._job_extent is None:
+        if self._job_boxes is None:
             return
-        scene, frame = self._job_extent
-        boxes = [scene, self._self_bounds if self.self_layer else None]
-        world = captured_extent(boxes, pad=0.0)
-        extent = (
-            NO_EXTENT
-            if world is None
-            else tuple(float(v) for v in bounds_about(world, self._centre, frame))
-        )
-        if extent != self._extent:
-            self._extent = extent
+        world, frame = self._job_boxes
+        if self.self_layer and self._self_box is not None:
+            world = np.concatenate([world, self._self_box])
+        boxes = [bounds_about(box, self._centre, frame) for box in world]
+        values = tuple(float(v) for box in boxes for v in box)
+        values += NO_BOXES[len(values) :]
+        if values != self._boxes:
+            self._boxes = values
             uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
-            uniforms.SetUniform1fv(EXTENT, 6, list(extent))
+            uniforms.SetUniform1fv(BOXES, len(values), list(values))
 
     def _set_search_uniforms(self, eye_origin: np.ndarray) -> None:
         """The one search uniform each camera has its own of (every face of every other
@@ -492,7 +500,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         # pvenvmapScale is the shaded methods' own uniform (surface_shader.set_uniforms)
         for name, value in zip(FLOATS[1:], self._search_floats()[1:], strict=True):
             uniforms.SetUniformf(name, value)
-        uniforms.SetUniform1fv(EXTENT, 6, list(self._extent))
+        uniforms.SetUniform1fv(BOXES, len(self._boxes), list(self._boxes))
 
     def images(self) -> dict[str, np.ndarray]:
         out = super().images()

@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING, ClassVar
 from ..render.depth_maps import DEPTH_GLSL
 from ..render.framebuffers import QuadPass, RenderTarget
 from .cubemap import cube_lookup_glsl
-from .localized_glsl import SEARCH_GLSL
+from .localized_glsl import BOX_SLOTS, SEARCH_GLSL
 
 if TYPE_CHECKING:
     from vtkmodules.vtkRenderingCore import vtkRenderWindow
@@ -63,9 +63,10 @@ FLOATS = (
 )
 """The search's float uniforms (the surface's program has them as custom uniforms)."""
 
-EXTENT = "pvenvmapExtent"
-"""The search's one float-array uniform: ``float[6]``, the bounds ``(xmin, xmax, ...)``
-that hold everything the captures drew, about the capture point in the map's frame."""
+BOXES = "pvenvmapBoxes"
+"""The search's one float-array uniform: ``float[6 * BOX_SLOTS]``, the bounds
+``(xmin, xmax, ...)`` of the boxes that hold everything the captures drew, about the capture
+point in the map's frame (:data:`~pvenvmap.methods.localized_glsl.BOX_SLOTS`)."""
 
 
 def search_fragment_shader(*, self_layer: bool, back_layer: int) -> str:
@@ -73,7 +74,7 @@ def search_fragment_shader(*, self_layer: bool, back_layer: int) -> str:
     met what it shows recorded (:data:`~pvenvmap.methods.localized_glsl.HIT_GLSL`)."""
     declarations = "".join(f"uniform sampler2D {name};\n" for name in SAMPLERS)
     declarations += "".join(f"uniform float {name};\n" for name in FLOATS)
-    declarations += f"uniform float {EXTENT}[6];\n"
+    declarations += f"uniform float {BOXES}[{6 * BOX_SLOTS}];\n"
     arguments = ", ".join(SAMPLERS)
     return f"""//VTK::System::Dec
 //VTK::Output::Dec
@@ -147,7 +148,7 @@ class DeferredSearch:
         textures: dict,
         floats: dict[str, float],
         *,
-        extent: tuple[float, ...],
+        boxes: tuple[float, ...],
         rect: tuple[int, int, int, int],
         self_layer: bool,
         back_layer: int,
@@ -158,7 +159,7 @@ class DeferredSearch:
         destination is cleared whole first (it holds one reflector's rectangle).
 
         ``textures`` maps each of :data:`SAMPLERS` to a ``vtkTextureObject``, ``floats``
-        each of :data:`FLOATS` to its value; ``extent`` is :data:`EXTENT`'s six values.
+        each of :data:`FLOATS` to its value; ``boxes`` is :data:`BOXES`' values.
         On a software rasterizer a block of pixels without a ray is skipped, but one
         beside a covered pixel costs what that one does, so ``rect`` should be no larger
         than what the reflector covers
@@ -182,7 +183,7 @@ class DeferredSearch:
             "pvenvmapRayOrigins",
             clear=True,
             textures={"pvenvmapRayDirections": self.rays.texture_object(1), **textures},
-            arrays={EXTENT: list(extent)},
+            arrays={BOXES: list(boxes)},
             pvenvmapRectX=x0,
             pvenvmapRectY=y0,
             pvenvmapRectWidth=width,

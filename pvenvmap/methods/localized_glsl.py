@@ -9,6 +9,12 @@ docs/design.md.  Layers that are not captured are compiled out (``PVENVMAP_SELF_
 
 from __future__ import annotations
 
+from ..geometry.sizing import MAX_CAPTURED_BOXES
+
+BOX_SLOTS = MAX_CAPTURED_BOXES + 1
+"""Boxes the search stops at: the scene's (``geometry.sizing.captured_boxes``) and the
+reflector's own, where its layer is searched; a slot not used holds an empty box."""
+
 LINEAR_STEPS = 12
 """Linear search steps along each reflected ray."""
 
@@ -86,19 +92,24 @@ vec3 pvenvmapSharp(sampler2D colours, int layer, vec2 uv)
 }}
 float pvenvmapLeaves(vec3 origin, vec3 r)
 {{
-  // Where the ray leaves the box that holds everything the captures drew (pvenvmapExtent,
-  // about the capture point; geometry/camera_rays.py's ray_box_span): beyond it the ray
-  // meets nothing.  -1 where it is outside and never meets the box.
-  vec3 lo = vec3(pvenvmapExtent[0], pvenvmapExtent[2], pvenvmapExtent[4]);
-  vec3 hi = vec3(pvenvmapExtent[1], pvenvmapExtent[3], pvenvmapExtent[5]);
-  if (any(greaterThan(lo, hi))) return -1.0;  // nothing captured has bounds
-  // a direction parallel to a slab: a huge parameter of the right sign, not inf * 0
+  // Where the ray leaves the last of the boxes that hold everything the captures drew
+  // (pvenvmapBoxes, about the capture point) that it meets: beyond it, it meets nothing.
+  // -1 where it meets none.  Each box's slab test is geometry/camera_rays.py's ray_box_span.
+  // A direction parallel to a slab: a huge parameter of the right sign, not inf * 0.
   vec3 inverse = 1.0 / mix(r, vec3(1e-20), equal(r, vec3(0.0)));
-  vec3 a = (lo - origin) * inverse, b = (hi - origin) * inverse;
-  vec3 enter = min(a, b), leave = max(a, b);
-  float enters = max(max(enter.x, enter.y), enter.z);
-  float leaves = min(min(leave.x, leave.y), leave.z);
-  return enters > leaves ? -1.0 : leaves;
+  float leaves = -1.0;
+  for (int i = 0; i < {BOX_SLOTS}; ++i)
+  {{
+    vec3 lo = vec3(pvenvmapBoxes[6 * i], pvenvmapBoxes[6 * i + 2], pvenvmapBoxes[6 * i + 4]);
+    vec3 hi = vec3(pvenvmapBoxes[6 * i + 1], pvenvmapBoxes[6 * i + 3], pvenvmapBoxes[6 * i + 5]);
+    vec3 a = (lo - origin) * inverse, b = (hi - origin) * inverse;
+    vec3 enter = min(a, b), leave = max(a, b);
+    float enters = max(max(enter.x, enter.y), enter.z);
+    float exits = min(min(leave.x, leave.y), leave.z);
+    // an empty slot (lower bound above the upper) is met by no ray
+    if (lo.x <= hi.x && enters <= exits) leaves = max(leaves, exits);
+  }}
+  return leaves;
 }}
 vec3 pvenvmapBeyond(sampler2D colours, sampler2D backColours, vec3 r)
 {{

@@ -143,10 +143,51 @@ def test_storage_holds_what_is_needed_and_a_shared_one_never_shrinks(needed, hel
         assert size == held
 
 
-def test_the_captured_extent_holds_every_bounded_prop_and_ignores_the_rest():
+def test_the_captured_boxes_are_the_props_own_padded_by_two_texels_at_their_distance():
     boxes = [(2, 3, -1, 1, -1, 1), None, (1, -1, 0, 0, 0, 0), (-40, -39, 5, 6, 0, 1)]
-    extent = sizing.captured_extent(boxes, pad=0.01).reshape(3, 2)
-    tight = np.array([[-40, 3], [-1, 6], [-1, 1]], float)
-    margin = 0.01 * np.linalg.norm(tight[:, 1] - tight[:, 0])
-    np.testing.assert_allclose(extent, tight + np.array([-margin, margin]))
-    assert sizing.captured_extent([None, (1, -1, 0, 0, 0, 0)]) is None  # a skybox, nothing
+    held = sizing.captured_boxes(boxes, (0, 0, 0), texel_angle=0.01)
+    assert held.shape == (2, 6)  # a skybox's None and an empty box hold nothing
+    far_corners = np.array([[3, 1, 1], [-40, 6, 1]], float)
+    pad = 2 * 0.01 * np.linalg.norm(far_corners, axis=1)
+    for box, own, p in zip(held, [boxes[0], boxes[3]], pad, strict=True):
+        expected = np.asarray(own, float).reshape(3, 2) + np.array([-p, p])
+        np.testing.assert_allclose(box.reshape(3, 2), expected, atol=1e-4)
+    assert sizing.captured_boxes([None], (0, 0, 0), texel_angle=0.01).shape == (0, 6)
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    st.lists(
+        st.tuples(
+            st.floats(-50, 50),
+            st.floats(-50, 50),
+            st.floats(-50, 50),
+            st.floats(0, 10),
+            st.floats(0, 10),
+            st.floats(0, 10),
+        ),
+        min_size=1,
+        max_size=80,
+    ),
+    st.integers(1, 8),
+)
+def test_merged_boxes_hold_every_prop_and_are_no_more_than_asked(props, count):
+    bounds = [(x, x + dx, y, y + dy, z, z + dz) for x, y, z, dx, dy, dz in props]
+    held = sizing.captured_boxes(bounds, (0, 0, 0), texel_angle=0.0, count=count)
+    assert 1 <= len(held) <= count
+    for b in np.asarray(bounds).reshape(-1, 3, 2):
+        inside = np.all(held.reshape(-1, 3, 2)[:, :, 0] <= b[:, 0] + 1e-9, axis=1) & np.all(
+            held.reshape(-1, 3, 2)[:, :, 1] >= b[:, 1] - 1e-9, axis=1
+        )
+        assert inside.any(), (b, held)
+
+
+def test_boxes_are_merged_where_that_adds_least_surface():
+    """A floor and two objects on it, one above the other far off: asked for two boxes,
+    the stacked pair shares one, the sky above the floor stays outside both."""
+    floor = (-10, 10, -10, 10, -1, -1)
+    stacked = [(5, 6, 5, 6, 0, 1), (5, 6, 5, 6, 1, 2)]
+    held = sizing.captured_boxes([floor, *stacked], (0, 0, 0), texel_angle=0.0, count=2)
+    np.testing.assert_allclose(
+        sorted(held.tolist()), sorted([floor, (5, 6, 5, 6, 0, 2)]), atol=1e-4
+    )

@@ -338,30 +338,37 @@ def _open_scene(pl, *, cube_at=(2.6, 0.0, -0.4)):
 def test_rays_are_searched_only_while_inside_what_the_captures_hold(
     make_plotter, frame, monkeypatch
 ):
-    """A ray that has left the box holding every captured prop meets nothing, and is not
-    searched further (the demo scene's scripted orbit: the search 56 -> 40 ms).  Searched on
-    to the end instead (an unbounded extent), the mirror is the same but for the rays that
-    showed a near object's colour round its reflection's edge, and the true mirror agrees
-    better with the stop than without it (a box left too small, turned or stale would cut
-    rays short: hundreds of pixels)."""
-    from pvenvmap.methods import localized
+    """A ray beyond the last of the boxes that hold the captured props that it meets meets
+    nothing, and is not searched further (the demo scene's scripted orbit: the search 64 ->
+    45 ms; its sky's rays are searched no step at all).  Searched on to the end instead (one
+    unbounded box), the mirror is the same but for the rays that showed a near object's
+    colour round its reflection's edge, and the true mirror agrees better with the stop than
+    without it (a box too small, turned or stale cuts rays short: hundreds of pixels)."""
+    from pvenvmap.geometry import sizing
     from pvenvmap.tools.measure import error_against_truth
 
     images, errors = {}, {}
-    unbounded = np.array([-1e6, 1e6] * 3)
+    unbounded = np.array([[-1e6, 1e6] * 3])
     for bounded in (True, False):
         if not bounded:
-            monkeypatch.setattr(localized, "captured_extent", lambda boxes, pad: unbounded)
+            monkeypatch.setattr(sizing, "captured_boxes", lambda *args, **kwargs: unbounded)
         pl = make_plotter(window_size=(240, 180), lighting="none")
         mirror, _ = _open_scene(pl)
         images[bounded] = frame(pl)
         errors[bounded], truth = error_against_truth(images[bounded] / 255.0, pl, mode="surface")
         if bounded:
-            extent = np.reshape(pl.reflections[mirror].method._extent, (3, 2))
-    # the floor's 10 x 10 units and the cube's top about the mirror's centre, padded
-    tight = np.array([[-5, 5], [-5, 5], [-1.6, 0.1]])
-    pad = 0.01 * np.linalg.norm(tight[:, 1] - tight[:, 0])
-    np.testing.assert_allclose(extent, tight + np.array([-pad, pad]), atol=1e-6)
+            method = pl.reflections[mirror].method
+            boxes = np.reshape(method._boxes, (-1, 3, 2))
+            texel = 2 * method.capture_scale(method.face_size) / method.face_size
+            props = [a.GetBounds() for a in pl.renderer.actors.values() if a is not mirror]
+            del method
+    # the floor's, the cube's and the ball's own boxes about the mirror's centre, each
+    # padded by two texels at its farthest corner, then empty slots
+    own = np.reshape(props, (-1, 3, 2))
+    corner = np.abs(own).max(axis=2)
+    pad = 2 * texel * np.linalg.norm(corner, axis=1)
+    np.testing.assert_allclose(boxes[:3], own + pad[:, None, None] * [-1, 1], atol=1e-4)
+    assert np.all(boxes[3:, 0, 0] > boxes[3:, 0, 1])
     differ = np.abs(images[True].astype(int) - images[False].astype(int)).max(axis=-1) > 8
     assert differ.sum() <= 0.01 * truth.reflector.sum(), differ.sum()
     assert errors[True]["wrong_fraction"] <= errors[False]["wrong_fraction"], errors
