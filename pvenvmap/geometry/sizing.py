@@ -353,10 +353,10 @@ def captured_boxes(
 
     Examples
     --------
-    >>> from pvenvmap.geometry.sizing import captured_boxes
     A box whose farthest corner is 2.45 from the centre, texels of 0.01 radians (a pad of
     0.049), and a prop without bounds:
 
+    >>> from pvenvmap.geometry.sizing import captured_boxes
     >>> boxes = captured_boxes([(1, 2, 0, 1, 0, 1), None], (0, 0, 0), texel_angle=0.01)
     >>> boxes.round(3).tolist()
     [[0.951, 2.049, -0.049, 1.049, -0.049, 1.049]]
