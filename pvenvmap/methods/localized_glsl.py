@@ -90,24 +90,36 @@ vec3 pvenvmapSharp(sampler2D colours, int layer, vec2 uv)
   vec2 f = clamp((p - cell - 0.5) * {SHARPNESS} + 0.5, 0.0, 1.0);
   return pvenvmapFetch(colours, layer, (cell + f + 0.5) / size);
 }}
-float pvenvmapLeaves(vec3 origin, vec3 r)
+void pvenvmapMeetBox(vec3 lo, vec3 hi, vec3 origin, vec3 inverse, inout float leaves,
+                     inout float entersFirst)
+{{
+  // one box's slab test (geometry/camera_rays.py's ray_box_span); an empty slot (its lower
+  // bound above its upper) is met by no ray
+  vec3 a = (lo - origin) * inverse, b = (hi - origin) * inverse;
+  vec3 enter = min(a, b), leave = max(a, b);
+  float enters = max(max(enter.x, enter.y), enter.z);
+  float exits = min(min(leave.x, leave.y), leave.z);
+  // selects, not a branch: llvmpipe runs a branch's masked code and bookkeeping
+  bool met = lo.x <= hi.x && enters <= exits && exits > 0.0;
+  leaves = max(leaves, met ? exits : -1.0);
+  entersFirst = min(entersFirst, met ? max(enters, 0.0) : 1e30);
+}}
+float pvenvmapLeaves(vec3 origin, vec3 r, out float entersFirst)
 {{
   // Where the ray leaves the last of the boxes that hold everything the captures drew
   // (pvenvmapBoxes, about the capture point) that it meets: beyond it, it meets nothing.
-  // -1 where it meets none.  Each box's slab test is geometry/camera_rays.py's ray_box_span.
-  // A direction parallel to a slab: a huge parameter of the right sign, not inf * 0.
+  // -1 where it meets none.  entersFirst: where it enters the first (0 where it starts in
+  // one): before it, nothing either.  A direction parallel to a slab: a huge parameter of
+  // the right sign, not inf * 0.  (The loop written out box by box cost the search an
+  // eighth more on llvmpipe.)
   vec3 inverse = 1.0 / mix(r, vec3(1e-20), equal(r, vec3(0.0)));
   float leaves = -1.0;
+  entersFirst = 1e30;
   for (int i = 0; i < {BOX_SLOTS}; ++i)
   {{
     vec3 lo = vec3(pvenvmapBoxes[6 * i], pvenvmapBoxes[6 * i + 2], pvenvmapBoxes[6 * i + 4]);
     vec3 hi = vec3(pvenvmapBoxes[6 * i + 1], pvenvmapBoxes[6 * i + 3], pvenvmapBoxes[6 * i + 5]);
-    vec3 a = (lo - origin) * inverse, b = (hi - origin) * inverse;
-    vec3 enter = min(a, b), leave = max(a, b);
-    float enters = max(max(enter.x, enter.y), enter.z);
-    float exits = min(min(leave.x, leave.y), leave.z);
-    // an empty slot (lower bound above the upper) is met by no ray
-    if (lo.x <= hi.x && enters <= exits) leaves = max(leaves, exits);
+    pvenvmapMeetBox(lo, hi, origin, inverse, leaves, entersFirst);
   }}
   return leaves;
 }}
@@ -188,7 +200,8 @@ bool pvenvmapTraceBack(sampler2D distances, sampler2D backColours, sampler2D bac
   float previousT = 0.0;
   float previousGap = pvenvmapGap(backDistances, pvenvmapBackNear, pvenvmapBackFar, origin, uv);
   if (previousGap >= 0.0) return false;
-  float leaves = pvenvmapLeaves(origin, r);
+  float entersFirst;
+  float leaves = pvenvmapLeaves(origin, r, entersFirst);
   for (int i = 0; i <= {BACK_STEPS}; ++i)
   {{
     if (previousT > leaves) break;  // the last step left all the captures hold
@@ -253,11 +266,23 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
   selfHit = false;
   hidden = false;
   // Most of a mirror's sky is a ray that is outside everything the captures hold from
-  // its start, or soon after: it meets nothing, and is not searched further.
-  float leaves = pvenvmapLeaves(origin, r);
+  // its start, or soon after: it meets nothing, and is not searched further.  Nor is it
+  // searched before the first box it meets (the reflector's own is one where its layer is
+  // searched: its rays start in it).
+  float entersFirst;
+  float leaves = pvenvmapLeaves(origin, r, entersFirst);
   if (leaves <= 0.0) return pvenvmapBeyond(colours, backColours, r);
-  float previousT = 0.0;
-  float previousGap = pvenvmapGap(distances, pvenvmapNear, pvenvmapFar, origin, uv);
+  float previousT = entersFirst;
+  float previousGap = pvenvmapGap(distances, pvenvmapNear, pvenvmapFar,
+                                  origin + entersFirst * r, uv);
+  if (previousGap >= 0.0 && entersFirst > 0.0)
+  {{
+    // Already behind a captured surface where it enters: it passed behind a near object
+    // (as the capture point sees it) on its way there.
+    hidden = true;
+    hitPoint = origin + entersFirst * r;
+    return pvenvmapFetch(colours, 0, pvenvmapCubeMap(hitPoint));
+  }}
   // The reflector's own surface, captured as a second layer (its positions
   // and normals) when it is concave.  A ray that starts behind that layer
   // (the outside of a bowl, seen from its centre) only meets it once it has
@@ -282,7 +307,7 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
     {{
       if (previousT > leaves) break;  // the last step left all the captures hold
       float s = 0.995 * float(i) / {float(LINEAR_STEPS)};
-      t = pvenvmapSearch * s / (1.0 - s);
+      t = entersFirst + pvenvmapSearch * s / (1.0 - s);
 #if PVENVMAP_SELF_LAYER == 1
       {{
         gap = pvenvmapGap(selfDistances, pvenvmapSelfNear, pvenvmapSelfFar, origin + t * r, uv);

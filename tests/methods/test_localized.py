@@ -338,12 +338,14 @@ def _open_scene(pl, *, cube_at=(2.6, 0.0, -0.4)):
 def test_rays_are_searched_only_while_inside_what_the_captures_hold(
     make_plotter, frame, monkeypatch
 ):
-    """A ray beyond the last of the boxes that hold the captured props that it meets meets
-    nothing, and is not searched further (the demo scene's scripted orbit: the search 64 ->
-    45 ms; its sky's rays are searched no step at all).  Searched on to the end instead (one
-    unbounded box), the mirror is the same but for the rays that showed a near object's
-    colour round its reflection's edge, and the true mirror agrees better with the stop than
-    without it (a box too small, turned or stale cuts rays short: hundreds of pixels)."""
+    """The boxes that hold the captured props bound each ray's search: before the first it
+    meets and beyond the last, a ray meets nothing, and it is searched only in between (the
+    demo scene's scripted orbit: the search 64 -> 45 ms; its sky is searched no step at
+    all).  Searched from its start to the end instead (one unbounded box), most of the
+    mirror is the same; the rays round a near object's reflection that showed its colour
+    (its halo) and those whose steps began far from what they meet differ, and the true
+    mirror agrees better with the boxes than without them.  A box too small, turned or
+    stale cuts rays short: hundreds of pixels."""
     from pvenvmap.geometry import sizing
     from pvenvmap.tools.measure import error_against_truth
 
@@ -370,9 +372,10 @@ def test_rays_are_searched_only_while_inside_what_the_captures_hold(
     np.testing.assert_allclose(boxes[:3], own + pad[:, None, None] * [-1, 1], atol=1e-4)
     assert np.all(boxes[3:, 0, 0] > boxes[3:, 0, 1])
     differ = np.abs(images[True].astype(int) - images[False].astype(int)).max(axis=-1) > 8
-    assert differ.sum() <= 0.01 * truth.reflector.sum(), differ.sum()
-    assert errors[True]["wrong_fraction"] <= errors[False]["wrong_fraction"], errors
-    assert errors[True]["psnr"] >= errors[False]["psnr"] - 0.02, errors
+    assert differ.sum() <= 0.02 * truth.reflector.sum(), differ.sum()
+    # measured: 21.92 dB, 2.8 % wrong against 21.75 dB, 3.2 %
+    assert errors[True]["wrong_fraction"] <= errors[False]["wrong_fraction"] - 0.002, errors
+    assert errors[True]["psnr"] >= errors[False]["psnr"] + 0.1, errors
 
 
 def test_an_object_moved_out_of_the_last_captures_box_is_still_met(make_plotter, frame):
