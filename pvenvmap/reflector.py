@@ -545,8 +545,12 @@ class DynamicReflection:
             clip = sizing.clipping_range(centroid, [p.GetBounds() for p in props], scale=scale)
             # what is drawn: a proxy may reach a little beyond its actor's bounds
             texel = 2.0 * scale / face_size
-            drawn_bounds = [p.GetBounds() for p in drawn]
-            boxes = sizing.captured_boxes(drawn_bounds, centroid, texel_angle=texel)
+            boxes = sizing.captured_boxes(
+                [p.GetBounds() for p in drawn],
+                centroid,
+                texel_angle=texel,
+                widths=[actor_data.primitive_width(p) for p in drawn],
+            )
             self._drawn_key = key
             self._drawn = (drawn, clip, boxes)
         drawn, clip, boxes = self._drawn

@@ -307,13 +307,16 @@ def clipping_range(
     return float(near), float(far)
 
 
-def _valid_boxes(bounds_list) -> tuple[np.ndarray, np.ndarray]:
-    """The lower and upper corners, (n, 3) float each, of the props that have bounds."""
+def _valid_boxes(bounds_list, *extras) -> tuple[np.ndarray, ...]:
+    """The lower and upper corners, (n, 3) float each, of the props that have bounds, and
+    each of ``extras`` (one value per prop) for those props."""
     # None: a prop without bounds (a skybox, drawn at the far plane whatever the range)
+    bounded = [x is not None for x in bounds_list]
     b = np.asarray([x for x in bounds_list if x is not None], dtype=float).reshape(-1, 6)
     lo, hi = b[:, 0::2], b[:, 1::2]
     valid = np.all(np.isfinite(b), axis=1) & np.all(lo <= hi, axis=1)
-    return lo[valid], hi[valid]
+    kept = [np.asarray(extra, dtype=float)[bounded][valid] for extra in extras]
+    return (lo[valid], hi[valid], *kept)
 
 
 MAX_CAPTURED_BOXES = 8
@@ -321,7 +324,12 @@ MAX_CAPTURED_BOXES = 8
 
 
 def captured_boxes(
-    bounds_list, centroid: ArrayLike, *, texel_angle: float, count: int = MAX_CAPTURED_BOXES
+    bounds_list,
+    centroid: ArrayLike,
+    *,
+    texel_angle: float,
+    widths: ArrayLike | None = None,
+    count: int = MAX_CAPTURED_BOXES,
 ) -> np.ndarray:
     """Boxes that hold every bounded prop a capture draws, a few props' to a box.
 
@@ -343,6 +351,11 @@ def captured_boxes(
         texels at its farthest corner's distance: a nearest-sampled depth puts the
         surface it holds up to half a texel off the true one, so a ray can cross the
         captured surface a little beyond a box's wall.
+    widths : (n,) float, optional
+        Per prop, the pixels its primitives span across on screen: a point's size, a line's
+        width (a point drawn as a 20-pixel sphere covers 10 texels round its centre in every
+        face, whatever its data's bounds); 0 (the default) for surfaces.  A box is padded by
+        half the widest of its props' besides.
     count : int, default: 8
 
     Returns
@@ -361,7 +374,9 @@ def captured_boxes(
     >>> boxes.round(3).tolist()
     [[0.951, 2.049, -0.049, 1.049, -0.049, 1.049]]
     """
-    lo, hi = _valid_boxes(bounds_list)
+    if widths is None:
+        widths = np.zeros(len(bounds_list))
+    lo, hi, width = _valid_boxes(bounds_list, widths)
     if len(lo) > 4 * count:
         # many props: first into 4 * count runs along the axis they spread over most
         centres = 0.5 * (lo + hi)
@@ -369,7 +384,8 @@ def captured_boxes(
         runs = np.array_split(np.argsort(centres[:, axis]), 4 * count)
         lo = np.array([lo[run].min(axis=0) for run in runs])
         hi = np.array([hi[run].max(axis=0) for run in runs])
-    lo, hi = list(lo), list(hi)
+        width = np.array([width[run].max() for run in runs])
+    lo, hi, width = list(lo), list(hi), list(width)
     while len(lo) > count:
         low, high = np.array(lo), np.array(hi)
         union = np.maximum(high[:, None], high[None]) - np.minimum(low[:, None], low[None])
@@ -378,13 +394,15 @@ def captured_boxes(
         np.fill_diagonal(added, np.inf)
         i, j = np.unravel_index(np.argmin(added), added.shape)
         lo[i], hi[i] = np.minimum(lo[i], lo[j]), np.maximum(hi[i], hi[j])
-        del lo[j], hi[j]
+        width[i] = max(width[i], width[j])
+        del lo[j], hi[j], width[j]
     if not lo:
         return np.zeros((0, 6))
     low, high = np.array(lo), np.array(hi)
     c = np.asarray(centroid, dtype=float)
     corner = np.where(np.abs(low - c) > np.abs(high - c), low, high)
-    pad = 2.0 * texel_angle * np.linalg.norm(corner - c, axis=1)
+    texels = 2.0 + 0.5 * np.asarray(width)
+    pad = texels * texel_angle * np.linalg.norm(corner - c, axis=1)
     # and the float rounding of a depth far from the centre
     pad = pad[:, None] + 1e-6 * np.abs(corner - c).max(axis=1, keepdims=True)
     return np.stack([low - pad, high + pad], axis=-1).reshape(-1, 6)

@@ -72,6 +72,8 @@ BACK_DISTANCE_TEXTURE = "pvenvmapBackDistance"
 SHELL_DISTANCE_TEXTURE = "pvenvmapShellDistance"
 # pvenvmapScale, the first of FLOATS, is the shaded methods' own uniform.
 _UNIFORMS = ("pvenvmapEyeOrigin", *FLOATS[1:], BOXES, screen_cache.RECT_UNIFORM)
+UNBOUNDED = (-1e30, 1e30) * 3
+"""A box that holds everything (float32 keeps it finite; rays leave it nowhere)."""
 NO_BOXES = (1.0, -1.0, 1.0, -1.0, 1.0, -1.0) * BOX_SLOTS
 """The search's boxes where nothing captured has bounds: empty, met by no ray."""
 
@@ -480,7 +482,11 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         world, frame = self._job_boxes
         if self.self_layer and self._self_box is not None:
             world = np.concatenate([world, self._self_box])
-        boxes = [bounds_about(box, self._centre, frame) for box in world]
+        # an infinite box (a prop no box holds: actor_data.primitive_width) stops no ray
+        boxes = [
+            bounds_about(box, self._centre, frame) if np.all(np.isfinite(box)) else UNBOUNDED
+            for box in world
+        ]
         values = tuple(float(v) for box in boxes for v in box)
         values += NO_BOXES[len(values) :]
         if values != self._boxes:

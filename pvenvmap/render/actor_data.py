@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -324,6 +325,51 @@ def current_input(prop: vtkProp3D):
     every map that shows it."""
     mapper = prop.GetMapper() if prop.IsA("vtkActor") else None
     return mapper.GetInputDataObject(0, 0) if mapper is not None else None
+
+
+_TURNED_OR_SIZED_ON_SCREEN = (
+    "vtkFollower",  # vtkAxisFollower too
+    "vtkProp3DFollower",
+    "vtkBillboardTextActor3D",
+    "vtkCubeAxesActor",
+)
+"""Props that turn to whichever camera draws them, or are sized in pixels."""
+
+
+def primitive_width(prop: vtkProp3D) -> float:
+    """The pixels a prop's points or lines span across wherever it is drawn: its point size
+    where it draws points, its line width where it draws lines (wires, shown edges, a data
+    set's lines); 0 for a surface alone.  An assembly's widest part's.  Infinite for a prop
+    that turns to each camera or is sized in pixels (a follower, a billboard, cube axes):
+    what it covers in a capture's face is not what its bounds say.
+
+    A point drawn as a sphere of 20 pixels covers 10 pixels round its centre in any view,
+    a capture's faces too, whatever the data's bounds
+    (:func:`pvenvmap.geometry.sizing.captured_boxes`).
+    """
+    if any(prop.IsA(name) for name in _TURNED_OR_SIZED_ON_SCREEN):
+        return math.inf  # its bounds are the main camera's: no box holds it in every face
+    if prop.IsA("vtkAssembly"):
+        parts = prop.GetParts()
+        widths = [
+            primitive_width(parts.GetItemAsObject(i)) for i in range(parts.GetNumberOfItems())
+        ]
+        return max(widths, default=0.0)
+    if not prop.IsA("vtkActor"):
+        return 0.0
+    prop_property = prop.GetProperty()
+    representation = prop_property.GetRepresentation()  # 0 points, 1 wireframe, 2 surface
+    if representation == 0:
+        return float(prop_property.GetPointSize())
+    lines = representation == 1 or bool(prop_property.GetEdgeVisibility())
+    prop.GetBounds()  # brings its mapper's input up to date, as a capture's bounds do
+    data = current_input(prop)
+    points = False
+    if data is not None and data.IsA("vtkPolyData"):
+        points = data.GetNumberOfVerts() > 0
+        lines = lines or data.GetNumberOfLines() > 0
+    width = float(prop_property.GetLineWidth()) if lines else 0.0
+    return max(width, float(prop_property.GetPointSize()) if points else 0.0)
 
 
 def change_key(prop: vtkProp3D) -> tuple:

@@ -191,3 +191,15 @@ def test_boxes_are_merged_where_that_adds_least_surface():
     np.testing.assert_allclose(
         sorted(held.tolist()), sorted([floor, (5, 6, 5, 6, 0, 2)]), atol=1e-4
     )
+
+
+def test_a_box_of_wide_points_or_lines_is_padded_by_half_their_width_besides():
+    bounds = [(2, 3, -1, 1, -1, 1), (-40, -39, 5, 6, 0, 1)]
+    plain = sizing.captured_boxes(bounds, (0, 0, 0), texel_angle=0.01)
+    wide = sizing.captured_boxes(bounds, (0, 0, 0), texel_angle=0.01, widths=[20.0, 0.0])
+    far_corner = np.linalg.norm([3, 1, 1])
+    np.testing.assert_allclose(wide[0] - plain[0], 10 * 0.01 * far_corner * np.array([-1, 1] * 3))
+    np.testing.assert_allclose(wide[1], plain[1])
+    # merged, a box takes its widest prop's
+    one = sizing.captured_boxes(bounds, (0, 0, 0), texel_angle=0.01, widths=[20.0, 0.0], count=1)
+    assert one[0, 0] < -40 - 10 * 0.01 * np.linalg.norm([40, 6, 1]) + 1e-9

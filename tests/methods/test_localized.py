@@ -394,3 +394,47 @@ def test_an_object_moved_out_of_the_last_captures_box_is_still_met(make_plotter,
     reflected = (expected[:, :160, 0] > 150) & (expected[:, :160, 1] < 120)
     assert reflected.sum() > 40, reflected.sum()
     assert differ.sum() <= 20, differ.sum()
+
+
+def test_points_drawn_wide_are_met_wherever_the_capture_drew_them(make_plotter, frame, monkeypatch):
+    """A point drawn as a 20-pixel sphere covers 10 texels round its centre in each face,
+    beyond its data's bounds: its prop's box is padded by that (its primitive width), and
+    the mirror shows the points as a search unbounded by boxes does (1,646 pixels of their
+    reflection were cut off with the bounds alone)."""
+    from pvenvmap.geometry import sizing
+
+    points = np.random.default_rng(0).uniform(-1, 1, (60, 3)) * [0.3, 1.5, 1.5] + [2.2, 0, 0]
+    images = {}
+    unbounded = np.array([[-1e6, 1e6] * 3])
+    for bounded in (True, False):
+        if not bounded:
+            monkeypatch.setattr(sizing, "captured_boxes", lambda *args, **kwargs: unbounded)
+        pl = make_plotter(window_size=(300, 300), lighting="none")
+        pl.background_color = "skyblue"
+        pl.add_points(points, color="red", point_size=20, render_points_as_spheres=True)
+        pl.add_mesh(pv.Sphere(theta_resolution=96, phi_resolution=96), dynamic_reflection=True)
+        pl.camera_position = [(4, -3, 1), (0, 0, 0), (0, 0, 1)]
+        images[bounded] = frame(pl).astype(int)
+    red = (images[False][..., 0] > 150) & (images[False][..., 2] < 100)
+    assert red.sum() > 1500
+    differ = np.abs(images[True] - images[False]).max(axis=-1) > 8
+    assert differ.sum() <= 0.02 * red.sum(), differ.sum()
+
+
+def test_a_prop_that_turns_to_each_camera_leaves_every_ray_searched_to_the_end(make_plotter, frame):
+    """A follower (a label turned to whichever camera draws it) covers in each face what its
+    bounds for the main camera do not say: its box holds everything."""
+    import vtk
+
+    from pvenvmap.methods.localized import UNBOUNDED
+
+    pl = make_plotter(window_size=(160, 120), lighting="none")
+    label = pv.Text3D("pv", depth=0.1).translate((2.0, 0.0, 0.0))
+    follower = vtk.vtkFollower()
+    follower.SetMapper(pl.add_mesh(label, color="red").GetMapper())
+    follower.SetCamera(pl.camera)
+    pl.renderer.AddActor(follower)
+    mirror = pl.add_mesh(pv.Sphere(), dynamic_reflection=True)
+    frame(pl)
+    boxes = np.reshape(pl.reflections[mirror].method._boxes, (-1, 6))
+    assert any(tuple(box) == UNBOUNDED for box in boxes)

@@ -109,3 +109,24 @@ def test_the_geometry_caches_key_on_shape_and_normals_not_on_colours():
     normals.Modified()
     assert actor_data.change_key(actor) != key
     pl.close()
+
+
+def test_a_props_primitive_width_is_what_it_draws_wider_than_its_bounds(make_plotter):
+    """Points and lines span pixels round their positions in any view (the search's boxes
+    are padded by half of it, geometry.sizing.captured_boxes); a surface alone spans none."""
+    pl = make_plotter()
+    surface = pl.add_mesh(pv.Sphere(), point_size=9, line_width=4)
+    edged = pl.add_mesh(pv.Sphere(), show_edges=True, line_width=4, point_size=9)
+    wires = pl.add_mesh(pv.Sphere(), style="wireframe", line_width=3)
+    points = pl.add_points(np.zeros((3, 3)), point_size=20, render_points_as_spheres=True)
+    lines = pl.add_mesh(pv.Line(), line_width=5)
+    assembly = vtk.vtkAssembly()
+    assembly.AddPart(points)
+    widths = [actor_data.primitive_width(p) for p in (surface, edged, wires, points, lines)]
+    assert widths == [0.0, 4.0, 3.0, 20.0, 5.0]
+    assert actor_data.primitive_width(assembly) == 20.0
+    # turned to whichever camera draws it: no box of its bounds holds it in every face
+    follower = vtk.vtkFollower()
+    follower.SetMapper(surface.GetMapper())
+    follower.SetCamera(pl.camera)
+    assert actor_data.primitive_width(follower) == np.inf
