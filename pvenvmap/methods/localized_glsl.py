@@ -265,10 +265,13 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
   vec2 uv;
   selfHit = false;
   hidden = false;
-  // Most of a mirror's sky is a ray that is outside everything the captures hold from
-  // its start, or soon after: it meets nothing, and is not searched further.  Nor is it
-  // searched before the first box it meets (the reflector's own is one where its layer is
-  // searched: its rays start in it).
+  // Most of a mirror's sky is a ray that meets no box of what the captures hold: it meets
+  // nothing, and is not searched.  Nor is a ray searched before the first box it meets (the
+  // reflector's own is one where its layer is searched: its rays start in it).  It is
+  // searched on beyond the last, as before the boxes: stopped there, a ray that stepped
+  // past a thin object (a 0.5 cube between two steps) showed the layer behind the near
+  // objects instead of the scene's colour in its direction (115 cubes round a mirror:
+  // 11.9 % of the pixels wrong against 7.7 %).
   float entersFirst;
   float leaves = pvenvmapLeaves(origin, r, entersFirst);
   if (leaves <= 0.0) return pvenvmapBeyond(colours, backColours, r);
@@ -305,7 +308,6 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
     // each step stays one or two lookups.
     for (int i = 1; i <= {LINEAR_STEPS}; ++i)
     {{
-      if (previousT > leaves) break;  // the last step left all the captures hold
       float s = 0.995 * float(i) / {float(LINEAR_STEPS)};
       t = entersFirst + pvenvmapSearch * s / (1.0 - s);
 #if PVENVMAP_SELF_LAYER == 1
@@ -393,7 +395,6 @@ vec3 pvenvmapTrace(sampler2D colours, sampler2D distances, sampler2D selfColours
     hitPoint = hit;
     return pvenvmapFetch(colours, 0, pvenvmapCubeMap(origin + beyond * r));
   }}
-  if (previousT > leaves) return pvenvmapBeyond(colours, backColours, r);
   return pvenvmapFetch(colours, 0, pvenvmapCubeMap(r));
 }}
 vec3 pvenvmapLocalized(sampler2D colours, sampler2D distances, sampler2D selfColours,

@@ -338,11 +338,11 @@ def _open_scene(pl, *, cube_at=(2.6, 0.0, -0.4)):
 def test_rays_are_searched_only_while_inside_what_the_captures_hold(
     make_plotter, frame, monkeypatch
 ):
-    """The boxes that hold the captured props bound each ray's search: before the first it
-    meets and beyond the last, a ray meets nothing, and it is searched only in between (the
-    demo scene's scripted orbit: the search 64 -> 45 ms; its sky is searched no step at
-    all).  Searched from its start to the end instead (one unbounded box), most of the
-    mirror is the same; the rays round a near object's reflection that showed its colour
+    """The boxes that hold the captured props bound each ray's search: a ray that meets
+    none meets nothing and is not searched (the demo scene's sky: no step at all), and one
+    that does is searched from where it enters the first (the demo scene's scripted orbit:
+    the search 64 -> 45-56 ms).  Searched from its start instead (one unbounded box), most of
+    the mirror is the same; the rays round a near object's reflection that showed its colour
     (its halo) and those whose steps began far from what they meet differ, and the true
     mirror agrees better with the boxes than without them.  A box too small, turned or
     stale cuts rays short: hundreds of pixels."""
@@ -373,8 +373,8 @@ def test_rays_are_searched_only_while_inside_what_the_captures_hold(
     assert np.all(boxes[3:, 0, 0] > boxes[3:, 0, 1])
     differ = np.abs(images[True].astype(int) - images[False].astype(int)).max(axis=-1) > 8
     assert differ.sum() <= 0.02 * truth.reflector.sum(), differ.sum()
-    # measured: 21.92 dB, 2.8 % wrong against 21.75 dB, 3.2 %
-    assert errors[True]["wrong_fraction"] <= errors[False]["wrong_fraction"] - 0.002, errors
+    # measured: 21.89 dB, 3.0 % wrong against 21.75 dB, 3.2 %
+    assert errors[True]["wrong_fraction"] <= errors[False]["wrong_fraction"] - 0.001, errors
     assert errors[True]["psnr"] >= errors[False]["psnr"] + 0.1, errors
 
 
@@ -438,3 +438,36 @@ def test_a_prop_that_turns_to_each_camera_leaves_every_ray_searched_to_the_end(m
     frame(pl)
     boxes = np.reshape(pl.reflections[mirror].method._boxes, (-1, 6))
     assert any(tuple(box) == UNBOUNDED for box in boxes)
+
+
+def test_many_small_objects_round_a_mirror_are_met_as_without_boxes(
+    make_plotter, frame, monkeypatch
+):
+    """115 cubes half a radius across round a mirror: a ray can step past one between two
+    linear steps.  Searched on beyond the last box, as without boxes, it shows the scene's
+    colour in its own direction; stopped at the last box it showed the layer behind the near
+    objects instead (11.9 % of the pixels wrong against the true mirror, 7.7 % without
+    boxes; 7.7 % now)."""
+    from pvenvmap.geometry import sizing
+    from pvenvmap.tools.measure import error_against_truth
+
+    rng = np.random.default_rng(1)
+    centres = rng.uniform(-6, 6, (120, 3))
+    centres = centres[np.linalg.norm(centres, axis=1) > 2.0]
+    colours = rng.uniform(0, 1, (len(centres), 3))
+    errors = {}
+    unbounded = np.array([[-1e6, 1e6] * 3])
+    for bounded in (True, False):
+        if not bounded:
+            monkeypatch.setattr(sizing, "captured_boxes", lambda *args, **kwargs: unbounded)
+        pl = make_plotter(window_size=(300, 300), lighting="none")
+        pl.background_color = "skyblue"
+        for centre, colour in zip(centres, colours, strict=True):
+            cube = pv.Cube(center=centre, x_length=0.5, y_length=0.5, z_length=0.5)
+            pl.add_mesh(cube, color=colour, lighting=False)
+        pl.add_mesh(pv.Sphere(theta_resolution=96, phi_resolution=96), dynamic_reflection=True)
+        pl.camera_position = [(4, -3, 1), (0, 0, 0), (0, 0, 1)]
+        with quiet_accuracy_warnings():
+            errors[bounded], _ = error_against_truth(frame(pl) / 255.0, pl, mode="surface")
+    assert errors[True]["wrong_fraction"] <= errors[False]["wrong_fraction"] + 0.002, errors
+    assert errors[True]["psnr"] >= errors[False]["psnr"] - 0.1, errors
