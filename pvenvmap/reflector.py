@@ -544,11 +544,10 @@ class DynamicReflection:
             )
             clip = sizing.clipping_range(centroid, [p.GetBounds() for p in props], scale=scale)
             # what is drawn: a proxy may reach a little beyond its actor's bounds
-            texel = 2.0 * scale / face_size
             boxes = sizing.captured_boxes(
                 [p.GetBounds() for p in drawn],
                 centroid,
-                texel_angle=texel,
+                texel_angle=sizing.texel_angle(face_size, scale),
                 widths=[actor_data.primitive_width(p) for p in drawn],
             )
             self._drawn_key = key

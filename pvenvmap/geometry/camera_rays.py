@@ -82,8 +82,8 @@ def ray_box_span(
 ) -> tuple[np.ndarray, np.ndarray]:
     """The stretch of each ray ``origin + t * direction`` that lies in an axis-aligned box.
 
-    The slab test, as :data:`pvenvmap.methods.localized_glsl.SEARCH_GLSL` runs it to stop a
-    search where the ray leaves what the capture drew.
+    The slab test, as :data:`pvenvmap.methods.localized_glsl.SEARCH_GLSL` runs it to find
+    where a ray enters and leaves what the captures drew.
 
     Parameters
     ----------

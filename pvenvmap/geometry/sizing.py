@@ -319,6 +319,20 @@ def _valid_boxes(bounds_list, *extras) -> tuple[np.ndarray, ...]:
     return (lo[valid], hi[valid], *kept)
 
 
+def texel_angle(face_size: int, scale: float = 1.0) -> float:
+    """The angle (radians) a texel spans at the centre of a face ``face_size`` texels across
+    whose half-width is ``scale`` (``tan`` of its half field of view): ``2 scale / face_size``,
+    the largest of its texels'.
+
+    Examples
+    --------
+    >>> from pvenvmap.geometry.sizing import texel_angle
+    >>> texel_angle(256)
+    0.0078125
+    """
+    return 2.0 * float(scale) / int(face_size)
+
+
 MAX_CAPTURED_BOXES = 8
 """How many boxes :func:`captured_boxes` gives at most (the search tests a ray against each)."""
 
@@ -334,11 +348,11 @@ def captured_boxes(
     """Boxes that hold every bounded prop a capture draws, a few props' to a box.
 
     Nothing a capture holds lies outside them (a skybox, drawn at the far plane, is the
-    background), so a ray searched through the capture meets nothing once it is beyond
-    the last of them it meets.  The props' own boxes are kept where there are at most
-    ``count``; more are merged two at a time, each time the pair whose union adds least
-    surface (what a ray is likelier to meet: the sky above a floor and a few objects stays
-    outside every box).
+    background), so a ray searched through the capture meets nothing before the first of
+    them it meets, nor at all where it meets none.  The props' own boxes are kept where
+    there are at most ``count``; more are merged two at a time, each time the pair whose
+    union adds least surface (what a ray is likelier to meet: the sky above a floor and a
+    few objects stays outside every box).
 
     Parameters
     ----------
@@ -347,9 +361,9 @@ def captured_boxes(
     centroid : (3,) float
         The capture point.
     texel_angle : float
-        The angle (radians) a texel of the capture spans.  Each box is padded by two
-        texels at its farthest corner's distance: a nearest-sampled depth puts the
-        surface it holds up to half a texel off the true one, so a ray can cross the
+        The angle (radians) a texel of the capture spans (:func:`texel_angle`).  Each box
+        is padded by two texels at its farthest corner's distance: a nearest-sampled depth
+        puts the surface it holds up to half a texel off the true one, so a ray can cross the
         captured surface a little beyond a box's wall.
     widths : (n,) float, optional
         Per prop, the pixels its primitives span across on screen: a point's size, a line's

@@ -31,7 +31,7 @@ from typing import TYPE_CHECKING, ClassVar
 import numpy as np
 
 from ..geometry.camera_rays import bounds_about, screen_rect
-from ..geometry.sizing import captured_boxes, clipping_range
+from ..geometry.sizing import captured_boxes, clipping_range, texel_angle
 from ..render import screen_cache, surface_shader
 from ..render.actor_data import (
     change_key,
@@ -416,7 +416,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         self._self_key = key
         bounds = self.actor.GetBounds()
         self._self_box = captured_boxes(
-            [bounds], job.centroid, texel_angle=2.0 * scale / job.face_size
+            [bounds], job.centroid, texel_angle=texel_angle(job.face_size, scale)
         )
         clip = clipping_range(job.centroid, [bounds], scale=scale)
         drawn_with = self.program
@@ -475,7 +475,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         )
 
     def _update_boxes(self) -> None:
-        """The boxes the search stops at (:data:`~.localized_deferred.BOXES`): what the
+        """The boxes that bound the search (:data:`~.localized_deferred.BOXES`): what the
         scene's capture drew, and the reflector itself where its own layer is searched."""
         if self._job_boxes is None:
             return
@@ -491,8 +491,11 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         values += NO_BOXES[len(values) :]
         if values != self._boxes:
             self._boxes = values
-            uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
-            uniforms.SetUniform1fv(BOXES, len(values), list(values))
+            self._set_box_uniform()
+
+    def _set_box_uniform(self) -> None:
+        uniforms = self.actor.GetShaderProperty().GetFragmentCustomUniforms()
+        uniforms.SetUniform1fv(BOXES, len(self._boxes), list(self._boxes))
 
     def _set_search_uniforms(self, eye_origin: np.ndarray) -> None:
         """The one search uniform each camera has its own of (every face of every other
@@ -506,7 +509,7 @@ class LocalizedMethod(LayersBehindNearObjects, CubeMapMethod):
         # pvenvmapScale is the shaded methods' own uniform (surface_shader.set_uniforms)
         for name, value in zip(FLOATS[1:], self._search_floats()[1:], strict=True):
             uniforms.SetUniformf(name, value)
-        uniforms.SetUniform1fv(BOXES, len(self._boxes), list(self._boxes))
+        self._set_box_uniform()
 
     def images(self) -> dict[str, np.ndarray]:
         out = super().images()

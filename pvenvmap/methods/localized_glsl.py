@@ -12,7 +12,7 @@ from __future__ import annotations
 from ..geometry.sizing import MAX_CAPTURED_BOXES
 
 BOX_SLOTS = MAX_CAPTURED_BOXES + 1
-"""Boxes the search stops at: the scene's (``geometry.sizing.captured_boxes``) and the
+"""Boxes that bound the search: the scene's (``geometry.sizing.captured_boxes``) and the
 reflector's own, where its layer is searched; a slot not used holds an empty box."""
 
 LINEAR_STEPS = 12

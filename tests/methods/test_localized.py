@@ -335,6 +335,24 @@ def _open_scene(pl, *, cube_at=(2.6, 0.0, -0.4)):
     return mirror, cube
 
 
+def _with_boxes_then_without(monkeypatch):
+    """``True``, then ``False`` with every capture's props in one box that holds everything
+    (the search as it was before the boxes)."""
+    from pvenvmap.geometry import sizing
+
+    yield True
+    unbounded = np.array([[-1e6, 1e6] * 3])
+    monkeypatch.setattr(sizing, "captured_boxes", lambda *args, **kwargs: unbounded)
+    yield False
+
+
+def _mirror_under_a_sky(pl):
+    """A mirror sphere at the origin, what ``pl`` holds round it, under a sky colour."""
+    pl.background_color = "skyblue"
+    pl.add_mesh(pv.Sphere(theta_resolution=96, phi_resolution=96), dynamic_reflection=True)
+    pl.camera_position = [(4, -3, 1), (0, 0, 0), (0, 0, 1)]
+
+
 def test_rays_are_searched_only_while_inside_what_the_captures_hold(
     make_plotter, frame, monkeypatch
 ):
@@ -350,10 +368,7 @@ def test_rays_are_searched_only_while_inside_what_the_captures_hold(
     from pvenvmap.tools.measure import error_against_truth
 
     images, errors = {}, {}
-    unbounded = np.array([[-1e6, 1e6] * 3])
-    for bounded in (True, False):
-        if not bounded:
-            monkeypatch.setattr(sizing, "captured_boxes", lambda *args, **kwargs: unbounded)
+    for bounded in _with_boxes_then_without(monkeypatch):
         pl = make_plotter(window_size=(240, 180), lighting="none")
         mirror, _ = _open_scene(pl)
         images[bounded] = frame(pl)
@@ -361,7 +376,7 @@ def test_rays_are_searched_only_while_inside_what_the_captures_hold(
         if bounded:
             method = pl.reflections[mirror].method
             boxes = np.reshape(method._boxes, (-1, 3, 2))
-            texel = 2 * method.capture_scale(method.face_size) / method.face_size
+            texel = sizing.texel_angle(method.face_size, method.capture_scale(method.face_size))
             props = [a.GetBounds() for a in pl.renderer.actors.values() if a is not mirror]
             del method
     # the floor's, the cube's and the ball's own boxes about the mirror's centre, each
@@ -401,19 +416,12 @@ def test_points_drawn_wide_are_met_wherever_the_capture_drew_them(make_plotter, 
     beyond its data's bounds: its prop's box is padded by that (its primitive width), and
     the mirror shows the points as a search unbounded by boxes does (1,646 pixels of their
     reflection were cut off with the bounds alone)."""
-    from pvenvmap.geometry import sizing
-
     points = np.random.default_rng(0).uniform(-1, 1, (60, 3)) * [0.3, 1.5, 1.5] + [2.2, 0, 0]
     images = {}
-    unbounded = np.array([[-1e6, 1e6] * 3])
-    for bounded in (True, False):
-        if not bounded:
-            monkeypatch.setattr(sizing, "captured_boxes", lambda *args, **kwargs: unbounded)
+    for bounded in _with_boxes_then_without(monkeypatch):
         pl = make_plotter(window_size=(300, 300), lighting="none")
-        pl.background_color = "skyblue"
         pl.add_points(points, color="red", point_size=20, render_points_as_spheres=True)
-        pl.add_mesh(pv.Sphere(theta_resolution=96, phi_resolution=96), dynamic_reflection=True)
-        pl.camera_position = [(4, -3, 1), (0, 0, 0), (0, 0, 1)]
+        _mirror_under_a_sky(pl)
         images[bounded] = frame(pl).astype(int)
     red = (images[False][..., 0] > 150) & (images[False][..., 2] < 100)
     assert red.sum() > 1500
@@ -448,7 +456,6 @@ def test_many_small_objects_round_a_mirror_are_met_as_without_boxes(
     colour in its own direction; stopped at the last box it showed the layer behind the near
     objects instead (11.9 % of the pixels wrong against the true mirror, 7.7 % without
     boxes; 7.7 % now)."""
-    from pvenvmap.geometry import sizing
     from pvenvmap.tools.measure import error_against_truth
 
     rng = np.random.default_rng(1)
@@ -456,17 +463,12 @@ def test_many_small_objects_round_a_mirror_are_met_as_without_boxes(
     centres = centres[np.linalg.norm(centres, axis=1) > 2.0]
     colours = rng.uniform(0, 1, (len(centres), 3))
     errors = {}
-    unbounded = np.array([[-1e6, 1e6] * 3])
-    for bounded in (True, False):
-        if not bounded:
-            monkeypatch.setattr(sizing, "captured_boxes", lambda *args, **kwargs: unbounded)
+    for bounded in _with_boxes_then_without(monkeypatch):
         pl = make_plotter(window_size=(300, 300), lighting="none")
-        pl.background_color = "skyblue"
         for centre, colour in zip(centres, colours, strict=True):
             cube = pv.Cube(center=centre, x_length=0.5, y_length=0.5, z_length=0.5)
             pl.add_mesh(cube, color=colour, lighting=False)
-        pl.add_mesh(pv.Sphere(theta_resolution=96, phi_resolution=96), dynamic_reflection=True)
-        pl.camera_position = [(4, -3, 1), (0, 0, 0), (0, 0, 1)]
+        _mirror_under_a_sky(pl)
         with quiet_accuracy_warnings():
             errors[bounded], _ = error_against_truth(frame(pl) / 255.0, pl, mode="surface")
     assert errors[True]["wrong_fraction"] <= errors[False]["wrong_fraction"] + 0.002, errors
