@@ -296,8 +296,7 @@ def clipping_range(
     lo, hi = _valid_boxes(bounds_list)
     farthest = 0.0
     if len(lo):
-        # the farthest corner of a box is, per axis, the bound farther from c
-        corner = np.where(np.abs(lo - c) > np.abs(hi - c), lo, hi)
+        corner = _farthest_corners(lo, hi, c)
         farthest = float(np.max(np.linalg.norm(corner - c, axis=1)))
         nearest = float(np.min(np.linalg.norm(np.clip(c, lo, hi) - c, axis=1)))
     if farthest == 0.0:
@@ -317,6 +316,12 @@ def _valid_boxes(bounds_list, *extras) -> tuple[np.ndarray, ...]:
     valid = np.all(np.isfinite(b), axis=1) & np.all(lo <= hi, axis=1)
     kept = [np.asarray(extra, dtype=float)[bounded][valid] for extra in extras]
     return (lo[valid], hi[valid], *kept)
+
+
+def _farthest_corners(lo: np.ndarray, hi: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """The corner of each box (lower and upper corners (n, 3) float) farthest from ``c``:
+    per axis, the bound farther from it."""
+    return np.where(np.abs(lo - c) > np.abs(hi - c), lo, hi)
 
 
 def texel_angle(face_size: int, scale: float = 1.0) -> float:
@@ -414,7 +419,7 @@ def captured_boxes(
         return np.zeros((0, 6))
     low, high = np.array(lo), np.array(hi)
     c = np.asarray(centroid, dtype=float)
-    corner = np.where(np.abs(low - c) > np.abs(high - c), low, high)
+    corner = _farthest_corners(low, high, c)
     texels = 2.0 + 0.5 * np.asarray(width)
     pad = texels * texel_angle * np.linalg.norm(corner - c, axis=1)
     # and the float rounding of a depth far from the centre

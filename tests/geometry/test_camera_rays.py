@@ -122,7 +122,7 @@ component = (
     st.floats(min_value=-30.0, max_value=30.0),
 )
 def test_a_ray_is_in_the_box_exactly_over_its_span(low, size, origin, direction, t):
-    """What the search stops at (localized's pvenvmapLeaves): every point of the line
+    """What bounds the search (localized's pvenvmapLeaves): every point of the line
     between ``enter`` and ``leave`` is in the box and none outside that stretch, also for
     directions parallel to a slab."""
     bounds = np.column_stack([low, np.add(low, size)]).ravel()

@@ -394,8 +394,8 @@ def test_rays_are_searched_only_while_inside_what_the_captures_hold(
 
 
 def test_an_object_moved_out_of_the_last_captures_box_is_still_met(make_plotter, frame):
-    """The box the search stops at is the capture's: an object moved beyond the box of the
-    capture before is in the next one, as a fresh plotter shows it."""
+    """The boxes that bound the search are the last capture's: an object moved beyond the
+    boxes of the capture before is in the next one's, as a fresh plotter shows it."""
     pl = make_plotter(window_size=(200, 150), lighting="none")
     _, cube = _open_scene(pl)
     frame(pl)
